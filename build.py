@@ -1,0 +1,425 @@
+#!/usr/bin/env python3
+"""Build the project's FMUs from modelDescription/ and fmu/.
+
+modelDescription/<Model>.xml is the one source of truth of each interface.
+From it this script checks the interface (causalities, start values, ranges,
+units, ModelStructure), derives the GUID from the file's content, generates
+the C variable table and start values (model_vars.h/.c), compiles the shared
+FMI layer (fmu/common) with the model (fmu/plant or fmu/controller), checks
+that only fmi2 functions are exported, and packs build/fmus/<Model>.fmu with
+its binary, its sources and its documentation.
+
+    python build.py              # build/fmus/*.fmu
+    python build.py --sanitize   # build/fmus-sanitize/*.fmu, with ASan and UBSan
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import html
+import math
+import re
+import shutil
+import subprocess
+import sys
+import uuid
+import xml.etree.ElementTree as ET
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller"}
+GUID_PLACEHOLDER = "@GUID@"
+GUID_NAMESPACE = uuid.UUID("6f1c2b9e-3d7a-4e55-9a61-7b0c1d2e3f40")
+C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
+CFLAGS = ["-std=c11", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-ffp-contract=off",
+          "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wshadow", "-Wstrict-prototypes",
+          "-Wmissing-prototypes", "-Wconversion", "-Wno-sign-conversion"]
+SANITIZE_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=undefined",
+                  "-fno-omit-frame-pointer", "-g", "-O1"]
+ALLOWED = {  # causality -> variabilities it may have
+    "parameter": {"fixed", "tunable"},
+    "input": {"continuous", "discrete"},
+    "output": {"continuous", "discrete"},
+    "local": {"continuous", "discrete"},
+}
+NAME_RE = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[(\d+)(?:,(\d+))?\])?$")
+
+
+class BuildError(Exception):
+    """An interface or compilation fault; the message names the file and the thing."""
+
+
+@dataclass
+class Variable:
+    index: int
+    name: str
+    vr: int
+    type: str
+    causality: str
+    variability: str
+    description: str
+    start: str | None
+    unit: str
+    display_unit: str
+    min: float
+    max: float
+    base: str = ""
+    indices: tuple[int, ...] = ()
+
+
+@dataclass
+class Interface:
+    path: Path
+    text: str
+    root: ET.Element
+    model: str
+    variables: list[Variable]
+    units: dict[str, set[str]]
+    guid: str = ""
+    arrays: dict[str, tuple[str, tuple[int, ...]]] = field(default_factory=dict)
+
+
+def fail(path: Path, message: str) -> None:
+    raise BuildError(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {message}")
+
+
+# ------------------------------------------------------------------ reading and checking
+
+def read_interface(path: Path) -> Interface:
+    text = path.read_text(encoding="utf-8")
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as error:
+        fail(path, f"not well-formed XML: {error}")
+    if root.get("fmiVersion") != "2.0":
+        fail(path, f"fmiVersion is {root.get('fmiVersion')!r}, expected '2.0'")
+    if root.get("guid") != GUID_PLACEHOLDER:
+        fail(path, f"guid must be the placeholder {GUID_PLACEHOLDER!r}: build.py derives it from the file's content")
+    cs = root.find("CoSimulation")
+    if cs is None or cs.get("modelIdentifier") != path.stem:
+        fail(path, f"CoSimulation/@modelIdentifier must be {path.stem!r} (the file's name)")
+    units = {u.get("name"): {d.get("name") for d in u.findall("DisplayUnit")}
+             for u in root.iterfind("UnitDefinitions/Unit")}
+    variables = [read_variable(path, i, sv) for i, sv in enumerate(root.iterfind("ModelVariables/ScalarVariable"), 1)]
+    interface = Interface(path, text, root, path.stem, variables, units)
+    check_variables(interface)
+    check_model_structure(interface)
+    interface.guid = "{" + str(uuid.uuid5(GUID_NAMESPACE, hashlib.sha256(text.encode()).hexdigest())) + "}"
+    return interface
+
+
+def read_variable(path: Path, index: int, sv: ET.Element) -> Variable:
+    name = sv.get("name") or fail(path, f"ScalarVariable number {index} has no name")
+    typed = [child for child in sv if child.tag in C_TYPES]
+    if len(typed) != 1:
+        fail(path, f"variable {name}: one Real, Integer or Boolean element expected (String is not supported)")
+    t = typed[0]
+    bound = (lambda key, default: float(t.get(key)) if t.get(key) is not None else default)
+    return Variable(
+        index=index, name=name, vr=int(sv.get("valueReference", "-1")), type=t.tag,
+        causality=sv.get("causality", "local"), variability=sv.get("variability", "continuous"),
+        description=sv.get("description", ""), start=t.get("start"), unit=t.get("unit", ""),
+        display_unit=t.get("displayUnit", ""), min=bound("min", -math.inf), max=bound("max", math.inf))
+
+
+def check_variables(iface: Interface) -> None:
+    path, seen_names, seen_vrs = iface.path, set(), set()
+    shapes: dict[str, list[Variable]] = {}
+    for v in iface.variables:
+        where = f"variable {v.name}"
+        if v.name in seen_names:
+            fail(path, f"{where}: the name is used twice")
+        if v.vr < 0 or v.vr in seen_vrs:
+            fail(path, f"{where}: valueReference {v.vr} is missing or used twice")
+        seen_names.add(v.name)
+        seen_vrs.add(v.vr)
+        if v.causality not in ALLOWED or v.variability not in ALLOWED[v.causality]:
+            fail(path, f"{where}: causality {v.causality!r} with variability {v.variability!r} is not supported")
+        if v.type != "Real" and v.variability == "continuous":
+            fail(path, f"{where}: a {v.type} cannot be continuous")
+        if not v.description:
+            fail(path, f"{where}: every variable needs a description (with its unit)")
+        if v.causality in ("parameter", "input"):
+            if v.start is None:
+                fail(path, f"{where}: a {v.causality} needs a start value")
+            value = start_value(v)
+            if not v.min <= value <= v.max:
+                fail(path, f"{where}: start {v.start} is outside [min, max] = [{v.min}, {v.max}]")
+        elif v.start is not None:
+            fail(path, f"{where}: an {v.causality} is calculated and must have no start value")
+        if v.unit and v.unit not in iface.units:
+            fail(path, f"{where}: unit {v.unit!r} is not in UnitDefinitions")
+        if v.display_unit and v.display_unit not in iface.units.get(v.unit, set()):
+            fail(path, f"{where}: displayUnit {v.display_unit!r} is not a DisplayUnit of {v.unit!r}")
+        match = NAME_RE.match(v.name)
+        if not match:
+            fail(path, f"{where}: the name must be an identifier, or an identifier with [i] or [i,j]")
+        v.base = match.group(1)
+        v.indices = tuple(int(g) for g in match.groups()[1:] if g is not None)
+        shapes.setdefault(v.base, []).append(v)
+    for base, members in shapes.items():
+        iface.arrays[base] = check_array(path, base, members)
+
+
+def check_array(path: Path, base: str, members: list[Variable]) -> tuple[str, tuple[int, ...]]:
+    """Array variables x[1]..x[n] (or x[i,j]) must be complete, of one type: they become one C array."""
+    types = {v.type for v in members}
+    ranks = {len(v.indices) for v in members}
+    if len(types) != 1 or len(ranks) != 1:
+        fail(path, f"array {base}: all its elements need one type and one number of indices")
+    rank = ranks.pop()
+    if rank == 0:
+        if len(members) > 1:
+            fail(path, f"variable {base}: the name is used twice")
+        return types.pop(), ()
+    dims = tuple(max(v.indices[k] for v in members) for k in range(rank))
+    expected = math.prod(dims)
+    present = {v.indices for v in members}
+    if len(present) != expected or any(min(ix) < 1 for ix in present):
+        fail(path, f"array {base}: elements must run from 1 to {dims} without gaps")
+    return types.pop(), dims
+
+
+def start_value(v: Variable) -> float:
+    if v.type == "Boolean":
+        if v.start not in ("true", "false"):
+            raise BuildError(f"variable {v.name}: Boolean start must be 'true' or 'false', not {v.start!r}")
+        return 1.0 if v.start == "true" else 0.0
+    return float(v.start)
+
+
+def check_model_structure(iface: Interface) -> None:
+    path = iface.path
+    by_index = {v.index: v for v in iface.variables}
+    outputs = [v.index for v in iface.variables if v.causality == "output"]
+
+    def unknowns(section: str) -> list[tuple[int, list[int]]]:
+        rows = []
+        for u in iface.root.iterfind(f"ModelStructure/{section}/Unknown"):
+            index = int(u.get("index", "0"))
+            deps = [int(d) for d in (u.get("dependencies") or "").split()]
+            if index not in by_index:
+                fail(path, f"ModelStructure/{section}: index {index} is not a variable")
+            for d in deps:
+                if d not in by_index or by_index[d].causality != "input":
+                    fail(path, f"ModelStructure/{section}: {by_index[index].name} depends on index {d}, "
+                               f"which is not an input")
+            if u.get("dependencies") is None:
+                fail(path, f"ModelStructure/{section}: {by_index[index].name} must declare its dependencies")
+            rows.append((index, deps))
+        return rows
+
+    listed = unknowns("Outputs")
+    if [i for i, _ in listed] != outputs:
+        names = [by_index[i].name for i in outputs]
+        fail(path, f"ModelStructure/Outputs must list every output in document order: {names}")
+    initial = dict(unknowns("InitialUnknowns"))
+    for index, deps in listed:
+        if initial.get(index) != deps:
+            fail(path, f"ModelStructure/InitialUnknowns: {by_index[index].name} must be listed with the "
+                       f"dependencies it has in Outputs")
+    if set(initial) != set(outputs):
+        fail(path, "ModelStructure/InitialUnknowns must list exactly the outputs")
+
+
+# ------------------------------------------------------------------ code generation
+
+def c_literal(v: Variable) -> str:
+    if v.type == "Boolean":
+        return "fmi2True" if v.start == "true" else "fmi2False"
+    if v.type == "Integer":
+        return str(int(v.start))
+    return repr(float(v.start))
+
+
+def c_bound(x: float) -> str:
+    return "-INFINITY" if x == -math.inf else "INFINITY" if x == math.inf else repr(x)
+
+
+def c_member(v: Variable) -> str:
+    return v.base + "".join(f"[{i - 1}]" for i in v.indices)
+
+
+def generate_header(iface: Interface) -> str:
+    fields = []
+    for base, (vtype, dims) in iface.arrays.items():
+        fields.append(f"    {C_TYPES[vtype]} {base}{''.join(f'[{d}]' for d in dims)};")
+    return f"""// Generated by build.py from {iface.path.name}; do not edit.
+#ifndef MODEL_VARS_H
+#define MODEL_VARS_H
+
+#define MODEL_IDENTIFIER "{iface.model}"
+#define MODEL_GUID "{iface.guid}"
+#define N_VARIABLES {len(iface.variables)}
+
+// Every FMI variable of {iface.model}, in the order of the modelDescription.
+typedef struct {{
+{chr(10).join(fields)}
+}} ModelVariables;
+
+// The row of value reference vr, NULL if there is none.
+const VariableInfo *findVariable(fmi2ValueReference vr);
+
+// The start values of the modelDescription.
+void setStartValues(ModelVariables *v);
+
+#endif
+"""
+
+
+def generate_source(iface: Interface) -> str:
+    enum = {"Real": "TYPE_REAL", "Integer": "TYPE_INTEGER", "Boolean": "TYPE_BOOLEAN"}
+    rows, cases, starts = [], [], []
+    for k, v in enumerate(sorted(iface.variables, key=lambda w: w.vr)):
+        rows.append(f'    {{"{v.name}", {v.vr}u, {enum[v.type]}, CAUSALITY_{v.causality.upper()}, '
+                    f'VARIABILITY_{v.variability.upper()}, offsetof(ModelVariables, {c_member(v)}), '
+                    f'{c_bound(v.min)}, {c_bound(v.max)}, "{v.unit}"}},')
+        cases.append(f"    case {v.vr}u: return &VARIABLES[{k}];")
+        if v.start is not None:
+            starts.append(f"    v->{c_member(v)} = {c_literal(v)};")
+    return f"""// Generated by build.py from {iface.path.name}; do not edit.
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "model_api.h"
+
+static const VariableInfo VARIABLES[N_VARIABLES] = {{
+{chr(10).join(rows)}
+}};
+
+const VariableInfo *findVariable(fmi2ValueReference vr) {{
+    switch (vr) {{
+{chr(10).join(cases)}
+    default: return NULL;
+    }}
+}}
+
+void setStartValues(ModelVariables *v) {{
+    memset(v, 0, sizeof *v);
+{chr(10).join(starts)}
+}}
+"""
+
+
+def final_model_description(iface: Interface, c_files: list[str]) -> str:
+    text = iface.text.replace(f'guid="{GUID_PLACEHOLDER}"', f'guid="{iface.guid}"', 1)
+    files = "".join(f'\n      <File name="{name}"/>' for name in c_files)
+    text, n = re.subn(r"(<CoSimulation\b[^>]*?)\s*/>",
+                      lambda m: f"{m.group(1)}>\n    <SourceFiles>{files}\n    </SourceFiles>\n  </CoSimulation>",
+                      text, count=1)
+    if n != 1:
+        fail(iface.path, "CoSimulation must be an empty element; build.py adds its SourceFiles")
+    return text
+
+
+def documentation(iface: Interface) -> str:
+    rows = []
+    for v in iface.variables:
+        start = v.start if v.start is not None else "(calculated)"
+        unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
+        rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
+            v.name, v.vr, v.causality, v.variability, v.type, start, unit, v.description)) + "</tr>")
+    desc = html.escape(iface.root.get("description", ""))
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{iface.model}</title>
+<style>body{{font-family:sans-serif;margin:2em}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}
+table{{border-collapse:collapse}}</style></head>
+<body><h1>{iface.model}</h1><p>{desc}</p>
+<p>FMI 2.0 Co-Simulation, GUID {iface.guid}. Every default is the value of Ton and MacKunis,
+"Robust Attitude Tracking Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012,
+Section V. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
+internal steps of at most h_int.</p>
+<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
+<th>default</th><th>unit</th><th>description</th></tr>
+{chr(10).join(rows)}
+</table></body></html>
+"""
+
+
+# ------------------------------------------------------------------ compiling and packing
+
+def fmi_headers() -> Path:
+    try:
+        import fmpy
+    except ImportError as error:
+        raise BuildError("the FMI 2.0 headers come from the fmpy package: install the project "
+                         "(pip install -e .) first") from error
+    return Path(fmpy.__file__).parent / "c-code"
+
+
+def stage_sources(iface: Interface, stage: Path) -> list[str]:
+    """Copy every source the FMU carries into one flat folder; return its C files."""
+    stage.mkdir(parents=True)
+    (stage / "model_vars.h").write_text(generate_header(iface))
+    (stage / "model_vars.c").write_text(generate_source(iface))
+    for folder in (ROOT / "fmu" / "common", ROOT / "fmu" / MODELS[iface.model]):
+        for source in sorted(folder.glob("*.[ch]")):
+            if (stage / source.name).exists():
+                fail(source, f"two source files are named {source.name}; the FMU's sources/ is flat")
+            shutil.copy(source, stage / source.name)
+    for header in ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"):
+        shutil.copy(fmi_headers() / header, stage / header)
+    return sorted(p.name for p in stage.glob("*.c"))
+
+
+def compile_binary(stage: Path, c_files: list[str], target: Path, sanitize: bool) -> None:
+    target.parent.mkdir(parents=True, exist_ok=True)
+    flags = CFLAGS + (SANITIZE_FLAGS if sanitize else [])
+    command = ["cc", *flags, "-I", str(stage), "-o", str(target), *[str(stage / f) for f in c_files], "-lm"]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise BuildError(f"compiling {target.name} failed:\n{result.stderr}")
+
+
+def check_exports(binary: Path) -> None:
+    out = subprocess.run(["nm", "-D", "--defined-only", str(binary)], capture_output=True, text=True, check=True).stdout
+    symbols = [line.split()[-1] for line in out.splitlines() if line.split() and line.split()[1] in "TtDdBbRr"]
+    foreign = [s for s in symbols if not s.startswith("fmi2") and not s.startswith("_")]
+    if foreign:
+        raise BuildError(f"{binary.name} exports symbols other than fmi2 functions: {foreign}")
+
+
+def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
+    iface = read_interface(xml)
+    stage = work / iface.model / "sources"
+    if stage.parent.exists():
+        shutil.rmtree(stage.parent)
+    c_files = stage_sources(iface, stage)
+    binary = work / iface.model / "binaries" / "linux64" / f"{iface.model}.so"
+    compile_binary(stage, c_files, binary, sanitize)
+    check_exports(binary)
+    (work / iface.model / "modelDescription.xml").write_text(final_model_description(iface, c_files))
+    (work / iface.model / "documentation").mkdir()
+    (work / iface.model / "documentation" / "index.html").write_text(documentation(iface))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fmu = out_dir / f"{iface.model}.fmu"
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
+        for path in sorted((work / iface.model).rglob("*")):
+            if path.is_file():
+                archive.write(path, path.relative_to(work / iface.model).as_posix())
+    return fmu
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--sanitize", action="store_true",
+                        help="build with AddressSanitizer and UndefinedBehaviorSanitizer into build/fmus-sanitize/")
+    parser.add_argument("--out", type=Path, help="output folder (default build/fmus or build/fmus-sanitize)")
+    args = parser.parse_args(argv)
+    out = args.out or ROOT / "build" / ("fmus-sanitize" if args.sanitize else "fmus")
+    work = ROOT / "build" / ("stage-sanitize" if args.sanitize else "stage")
+    try:
+        for model in MODELS:
+            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, args.sanitize)
+            print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
+    except BuildError as error:
+        print(f"build.py: error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

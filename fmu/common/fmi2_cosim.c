@@ -1,0 +1,741 @@
+// The FMI 2.0 Co-Simulation layer shared by every model of this project:
+// instance, call-order state machine, logging, get/set by value reference,
+// FMU state and its serialisation, and the fixed-step doStep loop. The model
+// behind it is reached only through model_api.h.
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model_api.h"
+
+// ---------------------------------------------------------------- states
+
+typedef enum {
+    StartAndEnd        = 1 << 0,
+    Instantiated       = 1 << 1,
+    InitializationMode = 1 << 2,
+    StepComplete       = 1 << 3,
+    StepFailed         = 1 << 4,   // after a doStep returned fmi2Discard
+    Terminated         = 1 << 5
+} ModelState_;
+
+#define ANY_STATE      (Instantiated | InitializationMode | StepComplete | StepFailed | Terminated)
+#define MASK_GET       (InitializationMode | StepComplete | StepFailed | Terminated)
+#define MASK_SET       (Instantiated | InitializationMode | StepComplete)
+#define MASK_STATUS    (StepComplete | StepFailed | Terminated)
+
+static const char *stateName(int state) {
+    switch (state) {
+    case Instantiated:       return "Instantiated";
+    case InitializationMode: return "InitializationMode";
+    case StepComplete:       return "StepComplete";
+    case StepFailed:         return "StepFailed";
+    case Terminated:         return "Terminated";
+    default:                 return "StartAndEnd";
+    }
+}
+
+// ---------------------------------------------------------------- logging
+
+enum {
+    LOG_ERROR   = 1 << 0,
+    LOG_DISCARD = 1 << 1,
+    LOG_WARNING = 1 << 2,
+    LOG_CALLS   = 1 << 3
+};
+
+static const char *const CATEGORY_NAMES[] = { "logStatusError", "logStatusDiscard", "logStatusWarning", "logCalls" };
+#define N_CATEGORIES 4
+
+struct Logger {
+    fmi2CallbackLogger callback;
+    fmi2ComponentEnvironment environment;
+    const char *instanceName;
+    unsigned categories;    // enabled LOG_* bits
+};
+
+static void vlogMessage(const Logger *log, unsigned category, fmi2Status status, const char *fmt, va_list args) {
+    char buffer[1024];
+    int c;
+    if (!log || !log->callback || !(log->categories & category)) return;
+    for (c = 0; c < N_CATEGORIES && (1u << c) != category; c++) {}
+    vsnprintf(buffer, sizeof buffer, fmt, args);
+    // The importer's logger formats its message: pass ours as an argument, never as the format.
+    log->callback(log->environment, log->instanceName, status, CATEGORY_NAMES[c], "%s", buffer);
+}
+
+static void logMessage(const Logger *log, unsigned category, fmi2Status status, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static void logMessage(const Logger *log, unsigned category, fmi2Status status, const char *fmt, ...) {
+    va_list args;
+    va_start(args, fmt);
+    vlogMessage(log, category, status, fmt, args);
+    va_end(args);
+}
+
+void logError(const Logger *log, const char *fmt, ...) {
+    va_list args;
+    va_start(args, fmt);
+    vlogMessage(log, LOG_ERROR, fmi2Error, fmt, args);
+    va_end(args);
+}
+
+void logDiscard(const Logger *log, const char *fmt, ...) {
+    va_list args;
+    va_start(args, fmt);
+    vlogMessage(log, LOG_DISCARD, fmi2Discard, fmt, args);
+    va_end(args);
+}
+
+// ---------------------------------------------------------------- instance
+
+// What an FMU state holds: everything that evolves, nothing that points.
+typedef struct {
+    ModelData data;
+    int machineState;
+    int terminated;             // a doStep discarded: fmi2Terminated status
+    int valuesValid;            // outputs and locals reflect data
+    double lastSuccessfulTime;
+} Snapshot;
+
+typedef struct {
+    char name[256];
+    fmi2CallbackFunctions callbacks;
+    Logger log;
+    Snapshot s;
+} Instance;
+
+// The serialised FMU state: this header, then the Snapshot's bytes.
+#define STATE_MAGIC   "QRISEFMU"
+#define STATE_VERSION 1u
+typedef struct {
+    char magic[8];
+    uint32_t version;
+    uint32_t headerSize;
+    char guid[48];
+    uint64_t snapshotSize;
+} StateHeader;
+
+// Entry-point prologue: a NULL instance cannot even log; a call in a state
+// the function does not allow is an error that names both.
+static int allowed(Instance *inst, const char *function, int mask) {
+    if (!inst) return 0;
+    if (!(inst->s.machineState & mask)) {
+        logError(&inst->log, "%s: Illegal call sequence: it must not be called in state %s.",
+                 function, stateName(inst->s.machineState));
+        return 0;
+    }
+    return 1;
+}
+
+#define ENTER(function, mask)                                   \
+    Instance *inst = (Instance *)c;                             \
+    if (!allowed(inst, function, mask)) return fmi2Error
+
+static int isNull(Instance *inst, const char *function, const void *p, const char *argument) {
+    if (p) return 0;
+    logError(&inst->log, "%s: Argument %s must not be NULL.", function, argument);
+    return 1;
+}
+
+static void invalidateValues(Instance *inst) { inst->s.valuesValid = 0; }
+
+static fmi2Status updateValues(Instance *inst) {
+    fmi2Status status;
+    if (inst->s.valuesValid) return fmi2OK;
+    // In initialization mode the state follows the parameters as they are set.
+    if (inst->s.machineState == InitializationMode) modelInitialize(&inst->s.data);
+    status = modelCalculateValues(&inst->s.data, &inst->log);
+    if (status == fmi2OK) inst->s.valuesValid = 1;
+    return status;
+}
+
+static void resetInstance(Instance *inst) {
+    memset(&inst->s, 0, sizeof inst->s);
+    setStartValues(&inst->s.data.var);
+    inst->s.machineState = Instantiated;
+}
+
+// ---------------------------------------------------------------- common functions
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+
+const char *fmi2GetVersion(void) { return fmi2Version; }
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[]) {
+    size_t i;
+    int k;
+    ENTER("fmi2SetDebugLogging", ANY_STATE);
+    if (nCategories == 0) {
+        inst->log.categories = loggingOn ? (LOG_ERROR | LOG_DISCARD | LOG_WARNING | LOG_CALLS) : 0u;
+        return fmi2OK;
+    }
+    if (isNull(inst, "fmi2SetDebugLogging", categories, "categories")) return fmi2Error;
+    for (i = 0; i < nCategories; i++) {
+        for (k = 0; k < N_CATEGORIES; k++) {
+            if (categories[i] && strcmp(categories[i], CATEGORY_NAMES[k]) == 0) break;
+        }
+        if (k == N_CATEGORIES) {
+            logError(&inst->log, "fmi2SetDebugLogging: Unknown log category \"%s\"; the categories are "
+                     "logStatusError, logStatusDiscard, logStatusWarning and logCalls.",
+                     categories[i] ? categories[i] : "(NULL)");
+            return fmi2Error;
+        }
+        if (loggingOn) inst->log.categories |= 1u << k;
+        else inst->log.categories &= ~(1u << k);
+    }
+    return fmi2OK;
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn) {
+    Logger log;
+    Instance *inst;
+    (void)fmuResourceLocation;
+    (void)visible;
+    if (!functions || !functions->allocateMemory || !functions->freeMemory) {
+        if (functions && functions->logger) {
+            functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
+                              "fmi2Instantiate: The callbacks allocateMemory and freeMemory must not be NULL.");
+        }
+        return NULL;
+    }
+    log.callback = functions->logger;
+    log.environment = functions->componentEnvironment;
+    log.instanceName = instanceName ? instanceName : "(NULL)";
+    log.categories = LOG_ERROR | LOG_DISCARD | LOG_WARNING | (loggingOn ? LOG_CALLS : 0u);
+    if (!instanceName || !instanceName[0]) {
+        logError(&log, "fmi2Instantiate: Argument instanceName must be a non-empty string.");
+        return NULL;
+    }
+    if (strlen(instanceName) >= sizeof inst->name) {
+        logError(&log, "fmi2Instantiate: Argument instanceName is longer than %u characters.",
+                 (unsigned)(sizeof inst->name - 1));
+        return NULL;
+    }
+    if (fmuType != fmi2CoSimulation) {
+        logError(&log, "fmi2Instantiate: %s supports Co-Simulation only, not fmuType = %d.", MODEL_IDENTIFIER, (int)fmuType);
+        return NULL;
+    }
+    if (!fmuGUID || strcmp(fmuGUID, MODEL_GUID) != 0) {
+        logError(&log, "fmi2Instantiate: Argument fmuGUID = \"%s\" does not match this %s binary's GUID \"%s\".",
+                 fmuGUID ? fmuGUID : "(NULL)", MODEL_IDENTIFIER, MODEL_GUID);
+        return NULL;
+    }
+    inst = (Instance *)functions->allocateMemory(1, sizeof(Instance));
+    if (!inst) {
+        logError(&log, "fmi2Instantiate: Out of memory.");
+        return NULL;
+    }
+    memset(inst, 0, sizeof *inst);
+    strcpy(inst->name, instanceName);
+    inst->callbacks = *functions;
+    inst->log = log;
+    inst->log.instanceName = inst->name;
+    resetInstance(inst);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
+               instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
+    return inst;
+}
+
+void fmi2FreeInstance(fmi2Component c) {
+    Instance *inst = (Instance *)c;
+    if (!inst) return;
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2FreeInstance()");
+    inst->callbacks.freeMemory(inst);
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+    ENTER("fmi2SetupExperiment", Instantiated);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK,
+               "fmi2SetupExperiment(toleranceDefined=%d, tolerance=%g, startTime=%.17g, stopTimeDefined=%d, stopTime=%.17g)",
+               (int)toleranceDefined, tolerance, startTime, (int)stopTimeDefined, stopTime);
+    if (!isfinite(startTime)) {
+        logError(&inst->log, "fmi2SetupExperiment: startTime = %g must be finite.", startTime);
+        return fmi2Error;
+    }
+    if (stopTimeDefined && !(stopTime >= startTime)) {
+        logError(&inst->log, "fmi2SetupExperiment: stopTime = %g must not be before startTime = %g.", stopTime, startTime);
+        return fmi2Error;
+    }
+    inst->s.data.time = startTime;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
+    ENTER("fmi2EnterInitializationMode", Instantiated);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2EnterInitializationMode()");
+    inst->s.machineState = InitializationMode;
+    invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+    ENTER("fmi2ExitInitializationMode", InitializationMode);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2ExitInitializationMode()");
+    // A rejected parameter leaves the instance in initialization mode, to be corrected.
+    if (modelCheckParameters(&inst->s.data, &inst->log) != fmi2OK) return fmi2Error;
+    modelInitialize(&inst->s.data);
+    inst->s.machineState = StepComplete;
+    inst->s.lastSuccessfulTime = inst->s.data.time;
+    invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2Terminate(fmi2Component c) {
+    ENTER("fmi2Terminate", StepComplete | StepFailed);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Terminate()");
+    inst->s.machineState = Terminated;
+    return fmi2OK;
+}
+
+fmi2Status fmi2Reset(fmi2Component c) {
+    ENTER("fmi2Reset", ANY_STATE);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Reset()");
+    resetInstance(inst);
+    return fmi2OK;
+}
+
+// ---------------------------------------------------------------- get / set
+
+static const char *typeName(VariableType type) {
+    return type == TYPE_REAL ? "Real" : type == TYPE_INTEGER ? "Integer" : "Boolean";
+}
+
+static const VariableInfo *lookup(Instance *inst, const char *function, fmi2ValueReference vr, VariableType type) {
+    const VariableInfo *info = findVariable(vr);
+    if (!info) {
+        logError(&inst->log, "%s: Unknown value reference %u.", function, (unsigned)vr);
+        return NULL;
+    }
+    if (info->type != type) {
+        logError(&inst->log, "%s: Value reference %u is the %s variable %s, not a %s.",
+                 function, (unsigned)vr, typeName(info->type), info->name, typeName(type));
+        return NULL;
+    }
+    return info;
+}
+
+static void *address(Instance *inst, const VariableInfo *info) {
+    return (char *)&inst->s.data.var + info->offset;
+}
+
+// May this variable be written now? One sentence if not.
+static int writable(Instance *inst, const char *function, const VariableInfo *info) {
+    if (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL) {
+        logError(&inst->log, "%s: Variable %s is an %s and cannot be set.", function, info->name,
+                 info->causality == CAUSALITY_OUTPUT ? "output" : "local variable");
+        return 0;
+    }
+    if (info->causality == CAUSALITY_PARAMETER && info->variability == VARIABILITY_FIXED &&
+        inst->s.machineState == StepComplete) {
+        logError(&inst->log, "%s: Variable %s is a fixed parameter and can only be set after instantiation "
+                 "or in initialization mode.", function, info->name);
+        return 0;
+    }
+    return 1;
+}
+
+static int inRange(Instance *inst, const char *function, const VariableInfo *info, double value) {
+    if (!isfinite(value)) {
+        logError(&inst->log, "%s: Variable %s cannot be set to %g: inputs and parameters must be finite.",
+                 function, info->name, value);
+        return 0;
+    }
+    if (value < info->min || value > info->max) {
+        logError(&inst->log, "%s: Variable %s = %.17g is outside its range [%g, %g]%s%s.", function, info->name,
+                 value, info->min, info->max, info->unit[0] ? " " : "", info->unit);
+        return 0;
+    }
+    return 1;
+}
+
+// Get and set share one shape per type: look up, check, copy; stop at the first fault.
+#define CHECK_ARRAYS(function)                                                         \
+    if (nvr > 0 && (isNull(inst, function, vr, "vr") || isNull(inst, function, value, "value"))) \
+        return fmi2Error
+
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
+    size_t i;
+    fmi2Status status;
+    ENTER("fmi2GetReal", MASK_GET);
+    CHECK_ARRAYS("fmi2GetReal");
+    status = updateValues(inst);
+    if (status > fmi2Warning) return status;
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2GetReal", vr[i], TYPE_REAL);
+        if (!info) return fmi2Error;
+        value[i] = *(const double *)address(inst, info);
+    }
+    return status;
+}
+
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
+    size_t i;
+    ENTER("fmi2GetInteger", MASK_GET);
+    CHECK_ARRAYS("fmi2GetInteger");
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2GetInteger", vr[i], TYPE_INTEGER);
+        if (!info) return fmi2Error;
+        value[i] = *(const fmi2Integer *)address(inst, info);
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
+    size_t i;
+    ENTER("fmi2GetBoolean", MASK_GET);
+    CHECK_ARRAYS("fmi2GetBoolean");
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2GetBoolean", vr[i], TYPE_BOOLEAN);
+        if (!info) return fmi2Error;
+        value[i] = *(const fmi2Boolean *)address(inst, info);
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
+    ENTER("fmi2GetString", MASK_GET);
+    CHECK_ARRAYS("fmi2GetString");
+    if (nvr > 0) {
+        logError(&inst->log, "fmi2GetString: Unknown value reference %u: %s has no String variables.",
+                 (unsigned)vr[0], MODEL_IDENTIFIER);
+        return fmi2Error;
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
+    size_t i;
+    ENTER("fmi2SetReal", MASK_SET);
+    CHECK_ARRAYS("fmi2SetReal");
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2SetReal", vr[i], TYPE_REAL);
+        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetReal(vr=%u, value=%.17g)", (unsigned)vr[i], value[i]);
+        if (!info || !writable(inst, "fmi2SetReal", info) || !inRange(inst, "fmi2SetReal", info, value[i]))
+            return fmi2Error;
+        *(double *)address(inst, info) = value[i];
+    }
+    if (nvr > 0) invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
+    size_t i;
+    ENTER("fmi2SetInteger", MASK_SET);
+    CHECK_ARRAYS("fmi2SetInteger");
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2SetInteger", vr[i], TYPE_INTEGER);
+        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetInteger(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
+        if (!info || !writable(inst, "fmi2SetInteger", info) || !inRange(inst, "fmi2SetInteger", info, value[i]))
+            return fmi2Error;
+        *(fmi2Integer *)address(inst, info) = value[i];
+    }
+    if (nvr > 0) invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+    size_t i;
+    ENTER("fmi2SetBoolean", MASK_SET);
+    CHECK_ARRAYS("fmi2SetBoolean");
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = lookup(inst, "fmi2SetBoolean", vr[i], TYPE_BOOLEAN);
+        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetBoolean(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
+        if (!info || !writable(inst, "fmi2SetBoolean", info)) return fmi2Error;
+        *(fmi2Boolean *)address(inst, info) = value[i] ? fmi2True : fmi2False;
+    }
+    if (nvr > 0) invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+    ENTER("fmi2SetString", MASK_SET);
+    CHECK_ARRAYS("fmi2SetString");
+    if (nvr > 0) {
+        logError(&inst->log, "fmi2SetString: Unknown value reference %u: %s has no String variables.",
+                 (unsigned)vr[0], MODEL_IDENTIFIER);
+        return fmi2Error;
+    }
+    return fmi2OK;
+}
+
+// ---------------------------------------------------------------- FMU state
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
+    ENTER("fmi2GetFMUstate", ANY_STATE);
+    if (isNull(inst, "fmi2GetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
+    if (!*FMUstate) {
+        *FMUstate = inst->callbacks.allocateMemory(1, sizeof(Snapshot));
+        if (!*FMUstate) {
+            logError(&inst->log, "fmi2GetFMUstate: Out of memory.");
+            return fmi2Error;
+        }
+    }
+    memcpy(*FMUstate, &inst->s, sizeof(Snapshot));
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
+    ENTER("fmi2SetFMUstate", ANY_STATE);
+    if (isNull(inst, "fmi2SetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
+    memcpy(&inst->s, FMUstate, sizeof(Snapshot));
+    return fmi2OK;
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
+    ENTER("fmi2FreeFMUstate", ANY_STATE);
+    if (isNull(inst, "fmi2FreeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
+    if (*FMUstate) inst->callbacks.freeMemory(*FMUstate);
+    *FMUstate = NULL;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size) {
+    ENTER("fmi2SerializedFMUstateSize", ANY_STATE);
+    if (isNull(inst, "fmi2SerializedFMUstateSize", FMUstate, "FMUstate") ||
+        isNull(inst, "fmi2SerializedFMUstateSize", size, "size")) return fmi2Error;
+    *size = sizeof(StateHeader) + sizeof(Snapshot);
+    return fmi2OK;
+}
+
+static void fillHeader(StateHeader *header) {
+    memset(header, 0, sizeof *header);
+    memcpy(header->magic, STATE_MAGIC, sizeof header->magic);
+    header->version = STATE_VERSION;
+    header->headerSize = (uint32_t)sizeof(StateHeader);
+    strncpy(header->guid, MODEL_GUID, sizeof header->guid - 1);
+    header->snapshotSize = (uint64_t)sizeof(Snapshot);
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
+    StateHeader header;
+    ENTER("fmi2SerializeFMUstate", ANY_STATE);
+    if (isNull(inst, "fmi2SerializeFMUstate", FMUstate, "FMUstate") ||
+        isNull(inst, "fmi2SerializeFMUstate", serializedState, "serializedState")) return fmi2Error;
+    if (size < sizeof header + sizeof(Snapshot)) {
+        logError(&inst->log, "fmi2SerializeFMUstate: The buffer of %lu bytes is smaller than the %lu bytes of the state.",
+                 (unsigned long)size, (unsigned long)(sizeof header + sizeof(Snapshot)));
+        return fmi2Error;
+    }
+    fillHeader(&header);
+    memcpy(serializedState, &header, sizeof header);
+    memcpy(serializedState + sizeof header, FMUstate, sizeof(Snapshot));
+    return fmi2OK;
+}
+
+// A serialised state is accepted only whole, from this very model, in this layout.
+static int validImage(Instance *inst, const fmi2Byte serializedState[], size_t size) {
+    StateHeader expected, header;
+    const char *fn = "fmi2DeSerializeFMUstate";
+    if (size < sizeof header) {
+        logError(&inst->log, "%s: The serialized state of %lu bytes is truncated: its header alone has %lu bytes.",
+                 fn, (unsigned long)size, (unsigned long)sizeof header);
+        return 0;
+    }
+    memcpy(&header, serializedState, sizeof header);
+    fillHeader(&expected);
+    if (memcmp(header.magic, expected.magic, sizeof header.magic) != 0) {
+        logError(&inst->log, "%s: The serialized state does not start with the magic \"%s\": it is not a state of this project's FMUs.",
+                 fn, STATE_MAGIC);
+        return 0;
+    }
+    if (header.version != expected.version || header.headerSize != expected.headerSize) {
+        logError(&inst->log, "%s: The serialized state has format version %u, this FMU reads version %u.",
+                 fn, (unsigned)header.version, (unsigned)expected.version);
+        return 0;
+    }
+    if (memcmp(header.guid, expected.guid, sizeof header.guid) != 0) {
+        header.guid[sizeof header.guid - 1] = '\0';
+        logError(&inst->log, "%s: The serialized state belongs to the FMU with GUID \"%s\", not to %s (GUID \"%s\").",
+                 fn, header.guid, MODEL_IDENTIFIER, MODEL_GUID);
+        return 0;
+    }
+    if (header.snapshotSize != expected.snapshotSize || size != sizeof header + sizeof(Snapshot)) {
+        logError(&inst->log, "%s: The serialized state has %lu bytes, a state of %s has %lu.", fn,
+                 (unsigned long)size, MODEL_IDENTIFIER, (unsigned long)(sizeof header + sizeof(Snapshot)));
+        return 0;
+    }
+    return 1;
+}
+
+static int validSnapshot(Instance *inst, const Snapshot *s) {
+    switch (s->machineState) {
+    case Instantiated: case InitializationMode: case StepComplete: case StepFailed: case Terminated:
+        return 1;
+    default:
+        logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt: unknown machine state %d.",
+                 s->machineState);
+        return 0;
+    }
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *FMUstate) {
+    Snapshot snapshot;
+    ENTER("fmi2DeSerializeFMUstate", ANY_STATE);
+    if (isNull(inst, "fmi2DeSerializeFMUstate", serializedState, "serializedState") ||
+        isNull(inst, "fmi2DeSerializeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
+    if (!validImage(inst, serializedState, size)) return fmi2Error;
+    memcpy(&snapshot, serializedState + sizeof(StateHeader), sizeof snapshot);
+    if (!validSnapshot(inst, &snapshot)) return fmi2Error;
+    if (!*FMUstate) {
+        *FMUstate = inst->callbacks.allocateMemory(1, sizeof(Snapshot));
+        if (!*FMUstate) {
+            logError(&inst->log, "fmi2DeSerializeFMUstate: Out of memory.");
+            return fmi2Error;
+        }
+    }
+    memcpy(*FMUstate, &snapshot, sizeof snapshot);
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
+                                        const fmi2ValueReference vKnown_ref[], size_t nKnown,
+                                        const fmi2Real dvKnown[], fmi2Real dvUnknown[]) {
+    (void)vUnknown_ref; (void)nUnknown; (void)vKnown_ref; (void)nKnown; (void)dvKnown; (void)dvUnknown;
+    {
+        ENTER("fmi2GetDirectionalDerivative", ANY_STATE);
+        logError(&inst->log, "fmi2GetDirectionalDerivative: %s does not provide directional derivatives "
+                 "(providesDirectionalDerivative=\"false\").", MODEL_IDENTIFIER);
+    }
+    return fmi2Error;
+}
+
+// ---------------------------------------------------------------- co-simulation
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                       const fmi2Integer order[], const fmi2Real value[]) {
+    (void)vr; (void)nvr; (void)order; (void)value;
+    {
+        ENTER("fmi2SetRealInputDerivatives", ANY_STATE);
+        logError(&inst->log, "fmi2SetRealInputDerivatives: %s cannot interpolate inputs (canInterpolateInputs=\"false\").",
+                 MODEL_IDENTIFIER);
+    }
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                                        const fmi2Integer order[], fmi2Real value[]) {
+    (void)vr; (void)nvr; (void)order; (void)value;
+    {
+        ENTER("fmi2GetRealOutputDerivatives", ANY_STATE);
+        logError(&inst->log, "fmi2GetRealOutputDerivatives: %s provides no output derivatives (maxOutputDerivativeOrder=\"0\").",
+                 MODEL_IDENTIFIER);
+    }
+    return fmi2Error;
+}
+
+// Internal steps on the grid t0 + k h, ending exactly at t0 + H; a step is cut
+// short at a model event so that no RK4 step integrates across a jump.
+static fmi2Status integrate(Instance *inst, double t0, double H) {
+    ModelData *md = &inst->s.data;
+    const double h = modelInternalStep(md);
+    const double tEnd = t0 + H;
+    const double slack = 1e-9 * h;    // closer than this to a grid point is on it
+    long k = 0;
+    while (md->time < tEnd) {
+        double target = t0 + (double)(k + 1) * h;
+        double event = modelNextEventTime(md);
+        fmi2Status status;
+        if (target > tEnd - slack) target = tEnd;
+        if (event < target - slack) target = event;
+        else k++;
+        status = modelStep(md, target - md->time, &inst->log);
+        if (status != fmi2OK) return status;
+        md->time = target;
+        inst->s.lastSuccessfulTime = target;
+    }
+    return fmi2OK;
+}
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
+                      fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
+    fmi2Status status;
+    double now;
+    ENTER("fmi2DoStep", StepComplete);
+    logMessage(&inst->log, LOG_CALLS, fmi2OK,
+               "fmi2DoStep(currentCommunicationPoint=%.17g, communicationStepSize=%.17g, noSetFMUStatePriorToCurrentPoint=%d)",
+               currentCommunicationPoint, communicationStepSize, (int)noSetFMUStatePriorToCurrentPoint);
+    now = inst->s.data.time;
+    if (!isfinite(communicationStepSize) || communicationStepSize < 0) {
+        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g must be finite and >= 0.", communicationStepSize);
+        return fmi2Error;
+    }
+    if (!(fabs(currentCommunicationPoint - now) <= 1e-9 * fmax(1.0, fabs(now)))) {
+        logError(&inst->log, "fmi2DoStep: currentCommunicationPoint = %.17g does not match the FMU's time %.17g.",
+                 currentCommunicationPoint, now);
+        return fmi2Error;
+    }
+    inst->s.data.time = currentCommunicationPoint;
+    if (communicationStepSize == 0) return fmi2OK;
+    status = integrate(inst, currentCommunicationPoint, communicationStepSize);
+    invalidateValues(inst);
+    if (status == fmi2Discard) {
+        inst->s.terminated = 1;
+        inst->s.machineState = StepFailed;
+    } else if (status == fmi2OK) {
+        // Land exactly on the communication point the importer will name next.
+        inst->s.data.time = currentCommunicationPoint + communicationStepSize;
+        inst->s.lastSuccessfulTime = inst->s.data.time;
+    }
+    return status;
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c) {
+    ENTER("fmi2CancelStep", ANY_STATE);
+    logError(&inst->log, "fmi2CancelStep: %s runs doStep synchronously; there is no step to cancel.", MODEL_IDENTIFIER);
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) {
+    ENTER("fmi2GetStatus", MASK_STATUS);
+    (void)value;
+    logError(&inst->log, "fmi2GetStatus: Status kind %d is not available: %s runs doStep synchronously.",
+             (int)s, MODEL_IDENTIFIER);
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
+    ENTER("fmi2GetRealStatus", MASK_STATUS);
+    if (isNull(inst, "fmi2GetRealStatus", value, "value")) return fmi2Error;
+    if (s != fmi2LastSuccessfulTime) {
+        logError(&inst->log, "fmi2GetRealStatus: Status kind %d is not a Real status; use fmi2LastSuccessfulTime.", (int)s);
+        return fmi2Error;
+    }
+    *value = inst->s.lastSuccessfulTime;
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value) {
+    ENTER("fmi2GetIntegerStatus", MASK_STATUS);
+    (void)value;
+    logError(&inst->log, "fmi2GetIntegerStatus: Status kind %d is not an Integer status of %s.", (int)s, MODEL_IDENTIFIER);
+    return fmi2Error;
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) {
+    ENTER("fmi2GetBooleanStatus", MASK_STATUS);
+    if (isNull(inst, "fmi2GetBooleanStatus", value, "value")) return fmi2Error;
+    if (s != fmi2Terminated) {
+        logError(&inst->log, "fmi2GetBooleanStatus: Status kind %d is not a Boolean status; use fmi2Terminated.", (int)s);
+        return fmi2Error;
+    }
+    *value = inst->s.terminated ? fmi2True : fmi2False;
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value) {
+    ENTER("fmi2GetStringStatus", MASK_STATUS);
+    (void)value;
+    logError(&inst->log, "fmi2GetStringStatus: Status kind %d is not a String status of %s.", (int)s, MODEL_IDENTIFIER);
+    return fmi2Error;
+}

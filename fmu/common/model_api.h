@@ -1,0 +1,77 @@
+// The contract between the shared FMI 2.0 layer (fmi2_cosim.c) and one model.
+// A model supplies model.h (its plain-data ModelState) and model.c (the hooks
+// below); build.py generates model_vars.h/.c (ModelVariables, the variable
+// table and the start values) from modelDescription/<Model>.xml.
+#ifndef MODEL_API_H
+#define MODEL_API_H
+
+#include <stddef.h>
+
+#include "fmi2Functions.h"
+
+typedef enum { TYPE_REAL, TYPE_INTEGER, TYPE_BOOLEAN } VariableType;
+typedef enum { CAUSALITY_PARAMETER, CAUSALITY_INPUT, CAUSALITY_OUTPUT, CAUSALITY_LOCAL } Causality;
+typedef enum { VARIABILITY_FIXED, VARIABILITY_TUNABLE, VARIABILITY_DISCRETE, VARIABILITY_CONTINUOUS } Variability;
+
+// One row per ScalarVariable of the modelDescription, generated.
+typedef struct {
+    const char *name;
+    fmi2ValueReference vr;
+    VariableType type;
+    Causality causality;
+    Variability variability;
+    size_t offset;          // byte offset of the value in ModelVariables
+    double min;             // -INFINITY / INFINITY when the XML gives none
+    double max;
+    const char *unit;       // "" when the XML gives none
+} VariableInfo;
+
+#include "model_vars.h"   // generated: ModelVariables, findVariable, setStartValues
+#include "model.h"        // the model's own: ModelState
+
+// Everything an instance knows about its model: plain data, no pointers, so
+// that an FMU state is a copy and its serialised form a byte image.
+typedef struct {
+    double time;            // the model's current time (s)
+    ModelVariables var;     // every FMI variable
+    ModelState state;       // the model's internal state (integrator, integral...)
+} ModelData;
+
+// How a model reports a sentence to the importer's logger.
+typedef struct Logger Logger;
+void logError(const Logger *log, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+void logDiscard(const Logger *log, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+// ---- hooks each model implements (model.c) ----
+
+// Physical validity of the parameters; one sentence per fault, fmi2Error if any.
+fmi2Status modelCheckParameters(const ModelData *md, const Logger *log);
+
+// Initial internal state from the parameters and current inputs (at
+// fmi2ExitInitializationMode, after modelCheckParameters passed).
+void modelInitialize(ModelData *md);
+
+// Outputs and locals from the internal state and the inputs at md->time.
+fmi2Status modelCalculateValues(ModelData *md, const Logger *log);
+
+// Advance the internal state from md->time by h > 0 with the inputs held.
+// fmi2Discard (state untouched, message logged) if the model leaves its domain.
+fmi2Status modelStep(ModelData *md, double h, const Logger *log);
+
+// The model's fixed internal step (s).
+double modelInternalStep(const ModelData *md);
+
+// The next time after md->time at which the model's inputs to its own
+// equations jump (a noise sample, a failure); INFINITY if none. The shared
+// loop ends an internal step there so that no RK4 step straddles a jump.
+double modelNextEventTime(const ModelData *md);
+
+#endif

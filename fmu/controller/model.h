@@ -1,0 +1,12 @@
+// RiseController's internal state: the integral of Eq. (16)'s integral form.
+#ifndef CONTROLLER_MODEL_H
+#define CONTROLLER_MODEL_H
+
+#define N_DOF 4
+
+typedef struct {
+    double e2_0[N_DOF];     // e2(0), from the inputs at fmi2ExitInitializationMode
+    double I[N_DOF];        // integral of (k1+1) alpha2 e2 + beta sgn(e2) since t0
+} ModelState;
+
+#endif

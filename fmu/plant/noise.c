@@ -1,0 +1,55 @@
+#include <math.h>
+
+#include "noise.h"
+
+// SplitMix64's finaliser: a bijective mix with full avalanche.
+static uint64_t mix64(uint64_t z) {
+    z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+    return z ^ (z >> 31);
+}
+
+static uint64_t hashKey(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index, uint32_t draw) {
+    uint64_t h = mix64(seed + UINT64_C(0x9E3779B97F4A7C15));
+    h = mix64(h ^ (((uint64_t)stream << 32) | channel));
+    h = mix64(h ^ index);
+    return mix64(h ^ draw);
+}
+
+// Uniform on (-1, 1) from the top 53 bits.
+static double uniformSymmetric(uint64_t bits) {
+    return (double)(bits >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+double deterministicLog(double x) {
+    static const double LN2_HI = 6.93147180369123816490e-01;
+    static const double LN2_LO = 1.90821492927058770002e-10;
+    int e;
+    double m = frexp(x, &e), s, s2, term, sum;
+    int k;
+    if (m < 0.70710678118654752440) {
+        m *= 2.0;
+        e -= 1;
+    }
+    // log(m) = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.1716: 12 terms reach 1e-19.
+    s = (m - 1.0) / (m + 1.0);
+    s2 = s * s;
+    term = s;
+    sum = 0.0;
+    for (k = 0; k < 12; k++) {
+        sum += term / (double)(2 * k + 1);
+        term *= s2;
+    }
+    return (double)e * LN2_HI + ((double)e * LN2_LO + 2.0 * sum);
+}
+
+// Marsaglia's polar method; each rejected pair draws the next pair of the same key.
+double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index) {
+    uint32_t draw;
+    for (draw = 0;; draw += 2) {
+        double a = uniformSymmetric(hashKey(seed, stream, channel, index, draw));
+        double b = uniformSymmetric(hashKey(seed, stream, channel, index, draw + 1));
+        double r2 = a * a + b * b;
+        if (r2 > 0.0 && r2 < 1.0) return a * sqrt(-2.0 * deterministicLog(r2) / r2);
+    }
+}
