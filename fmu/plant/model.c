@@ -88,7 +88,7 @@ static int nonNegative(const Logger *log, const char *name, double value, const 
 
 fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     const ModelVariables *p = &md->var;
-    char name[32];
+    char name[48];    // room for any two ints: -Wformat-truncation at -O1 counts them
     int ok = 1, i, j;
     ok &= positive(log, "m", p->m, "kg");
     ok &= positive(log, "l", p->l, "m");
