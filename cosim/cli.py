@@ -1,0 +1,56 @@
+"""python -m cosim: a thin command line over the cosim library."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .fmu import FMUError
+from .scenario import ScenarioError
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def _run(args: argparse.Namespace) -> int:
+    from .metrics import table
+    from .run import run_scenario
+    path = Path(args.scenario)
+    out = Path(args.out) if args.out else Path("results") / path.stem
+    output = run_scenario(path, out, args.set, progress=not args.quiet, plots=not args.no_plots)
+    print(table(output.metrics))
+    written = "trajectory.csv, metrics.json" + ("" if args.no_plots else ", errors.png, inputs.png")
+    print(f"wrote {written} to {out}/")
+    return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="python -m cosim",
+        description="Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs "
+                    "(Ton and MacKunis, CDC 2012) on fmpy. Build the FMUs first: python build.py.",
+        epilog="Exit status: 0 success, 1 the run failed or a check did not hold, 2 bad input.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    run = sub.add_parser("run", help="run one scenario: trajectory.csv, metrics.json, errors.png, inputs.png",
+                         description="Run one scenario file (TOML) and write its trajectory, metrics and the "
+                                     "paper's two figures; print the metrics table.")
+    run.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
+    run.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario name>)")
+    run.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
+                     help="override one value for this run, e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], "
+                          "simulation.step=5e-4 (repeatable)")
+    run.add_argument("--no-plots", action="store_true", help="skip errors.png and inputs.png")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(handler=_run)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.handler(args)
+    except (ScenarioError, FileNotFoundError) as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except FMUError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_FAILED

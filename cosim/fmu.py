@@ -1,0 +1,165 @@
+"""One FMU, extracted once per process, instantiated once and reused (fmi2Reset).
+
+fmpy reads the modelDescription, extracts the archive and loads the shared
+library; this module keeps the instance, the importer's logger (so that an
+FMU's own sentences reach the caller) and the name -> value reference maps,
+and exposes the raw fmi2 function pointers to the stepping loop.
+"""
+from __future__ import annotations
+
+import ctypes
+import functools
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy import calloc, free
+
+STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_FMU_DIR = REPO_ROOT / "build" / "fmus"
+
+
+class FMUError(RuntimeError):
+    """An FMI call failed; carries the status and the FMU's own messages."""
+
+    def __init__(self, instance: str, function: str, status: int, messages: list[str]):
+        self.instance, self.function, self.status, self.messages = instance, function, status, messages
+        said = " ".join(messages) if messages else "(the FMU logged no message)"
+        super().__init__(f"{instance}: {function} returned {STATUS_NAMES[status]}: {said}")
+
+
+@dataclass(frozen=True)
+class Variable:
+    name: str
+    vr: int
+    type: str            # "Real", "Integer", "Boolean"
+    causality: str
+    variability: str
+    start: Any
+    unit: str
+    description: str
+
+
+@functools.cache
+def _extracted(path: str, mtime_ns: int) -> str:
+    """Extract an FMU once per process (and again only if the file changed)."""
+    del mtime_ns  # part of the cache key only
+    return extract(path)
+
+
+def fmu_path(name: str, fmu_dir: Path | None = None) -> Path:
+    """Where build.py put the FMU of this model; a clear error if it is not built."""
+    path = (fmu_dir or DEFAULT_FMU_DIR) / f"{name}.fmu"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: not found; build the FMUs first with `python build.py`")
+    return path
+
+
+class FMU:
+    """An instantiated FMU with a message-capturing logger and fast raw calls."""
+
+    def __init__(self, path: Path, instance_name: str):
+        self.path = Path(path)
+        self.name = instance_name
+        self.model_description = read_model_description(str(self.path))
+        self.variables: dict[str, Variable] = {
+            v.name: Variable(v.name, v.valueReference, v.type, v.causality, v.variability, v.start,
+                             v.unit or "", v.description or "")
+            for v in self.model_description.modelVariables
+        }
+        unzipdir = _extracted(str(self.path.resolve()), os.stat(self.path).st_mtime_ns)
+        self.messages: list[str] = []
+        self._callbacks = self._make_callbacks()
+        self.slave = FMU2Slave(guid=self.model_description.guid, unzipDirectory=unzipdir,
+                               modelIdentifier=self.model_description.coSimulation.modelIdentifier,
+                               instanceName=instance_name)
+        self.slave.instantiate(callbacks=self._callbacks)
+        self.component = self.slave.component
+        self.raw = self.slave._functions  # the ctypes function pointers, no status checking
+        self.library_path = os.path.join(unzipdir, "binaries", "linux64",
+                                         self.model_description.coSimulation.modelIdentifier + ".so")
+
+    # ---- logging
+
+    def _make_callbacks(self) -> fmi2CallbackFunctions:
+        def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
+            self.messages.append(message.decode("utf-8", "replace"))
+
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:  # fmpy's native proxy formats the variadic message before Python sees it
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(ctypes.byref(callbacks))
+        except (ImportError, OSError, AttributeError):
+            pass
+        return callbacks
+
+    def take_messages(self) -> list[str]:
+        messages, self.messages = self.messages, []
+        return messages
+
+    def check(self, function: str, status: int) -> int:
+        """Raise FMUError with the FMU's messages if status is worse than Warning."""
+        if status > WARNING:
+            raise FMUError(self.name, function, status, self.take_messages())
+        return status
+
+    def call(self, function: str, *args: Any) -> int:
+        return self.check(function, self.raw[function](self.component, *args))
+
+    # ---- life cycle
+
+    def reset(self) -> None:
+        self.take_messages()
+        self.call("fmi2Reset")
+
+    def enter_initialization(self, start_time: float, stop_time: float) -> None:
+        self.call("fmi2SetupExperiment", 0, 0.0, start_time, 1, stop_time)
+        self.call("fmi2EnterInitializationMode")
+
+    def exit_initialization(self) -> None:
+        self.call("fmi2ExitInitializationMode")
+
+    def free(self) -> None:
+        if self.component is not None:
+            self.slave.freeInstance()
+            self.component = None
+
+    # ---- values by name
+
+    def variable(self, name: str) -> Variable:
+        try:
+            return self.variables[name]
+        except KeyError:
+            raise KeyError(f"{self.path.name} has no variable {name!r}") from None
+
+    def set_values(self, values: dict[str, Any]) -> None:
+        for name, value in values.items():
+            v = self.variable(name)
+            vr = (ctypes.c_uint * 1)(v.vr)
+            if v.type == "Real":
+                self.call("fmi2SetReal", vr, 1, (ctypes.c_double * 1)(float(value)))
+            elif v.type == "Integer":
+                self.call("fmi2SetInteger", vr, 1, (ctypes.c_int * 1)(int(value)))
+            elif v.type == "Boolean":
+                self.call("fmi2SetBoolean", vr, 1, (ctypes.c_int * 1)(1 if value else 0))
+            else:
+                raise TypeError(f"{self.path.name}: variable {name} has unsupported type {v.type}")
+
+    def get_reals(self, names: list[str]) -> list[float]:
+        vrs = (ctypes.c_uint * len(names))(*[self.variable(n).vr for n in names])
+        out = (ctypes.c_double * len(names))()
+        self.call("fmi2GetReal", vrs, len(names), out)
+        return list(out)
+
+    def names(self, causalities: tuple[str, ...], type_: str = "Real") -> list[str]:
+        return [v.name for v in self.variables.values() if v.causality in causalities and v.type == type_]

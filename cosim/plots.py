@@ -1,0 +1,43 @@
+"""The paper's two figures for one run: errors (Fig. 1) and inputs (Fig. 2)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .master import RunResult  # noqa: E402
+from .metrics import errors, inputs  # noqa: E402
+
+ERROR_LABELS = ("height error (m)", "φ error (deg)", "θ error (deg)", "ψ error (deg)")
+INPUT_LABELS = ("height control input (N)", "φ control input (N)", "θ control input (N)", "ψ control input (N)")
+
+
+def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: Path,
+          limits: list[float] | None = None) -> None:
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    t = result.time
+    for i, ax in enumerate(axes.flat):
+        ax.plot(t, values[:, i], lw=0.8)
+        if limits and limits[i] != float("inf"):
+            ax.axhline(limits[i], color="tab:red", ls="--", lw=0.8, label=f"limit {limits[i]:g} N")
+            ax.legend(loc="best", fontsize=8)
+        ax.set_ylabel(labels[i])
+        ax.grid(True, lw=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("time (s)")
+    status = "" if result.status == "OK" else f"  [{result.status} at t = {result.end_time:.3f} s]"
+    fig.suptitle(f"{title}: {result.scenario.name}{status}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_errors(result: RunResult, path: Path) -> None:
+    _grid(result, errors(result), ERROR_LABELS, "Tracking errors e1 = x - x_d", path)
+
+
+def plot_inputs(result: RunResult, path: Path) -> None:
+    _grid(result, inputs(result), INPUT_LABELS, "Control inputs u", path, result.scenario.metrics.input_limit)

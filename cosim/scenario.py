@@ -1,0 +1,259 @@
+"""Scenario files (TOML): what one closed-loop run sets, checked before anything runs.
+
+A scenario names FMU parameters by their modelDescription names, either one
+element (``"b[2]" = 0.5``) or a whole array (``b = [0.8, 0.5, 0.7, 0.6]``).
+Every fault is one ScenarioError that names the file, the key and what is
+allowed. The physical checks (m > 0, ...) belong to the FMUs themselves: the
+master runs their initialisation before the first step and reports their
+sentence with the file and the section (see master.Simulator.prepare).
+"""
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from fmpy import read_model_description
+
+COUPLINGS = ("gauss-seidel", "jacobi")
+FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
+TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics", "output"}
+SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
+METRICS_KEYS = {"after", "band", "input_limit"}
+OUTPUT_KEYS = {"variables"}
+ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot run; the message names the file and the key."""
+
+
+@dataclass
+class MetricsConfig:
+    after: float = 20.0                                            # s: RMS and max |e| after this time
+    band: list[float] = field(default_factory=lambda: [0.05, 0.5, 0.5, 0.5])   # m, deg, deg, deg
+    input_limit: list[float] = field(default_factory=lambda: [152.0, math.inf, math.inf, math.inf])  # N
+
+
+@dataclass
+class Scenario:
+    name: str
+    description: str
+    source: str                      # the file, or "<string>"
+    start_time: float
+    stop_time: float
+    step: float
+    coupling: str
+    plant: dict[str, Any]            # modelDescription element name -> value
+    controller: dict[str, Any]
+    metrics: MetricsConfig
+    variables: list[str] | None      # None: record every variable
+
+    @property
+    def steps(self) -> int:
+        return int(round((self.stop_time - self.start_time) / self.step))
+
+    def parameters(self, section: str) -> dict[str, Any]:
+        return self.plant if section == "plant" else self.controller
+
+
+@dataclass(frozen=True)
+class ParameterInfo:
+    name: str
+    type: str
+    min: float
+    max: float
+
+
+def interface(fmu: Path) -> dict[str, ParameterInfo]:
+    """The parameters (element names) a scenario may set on this FMU."""
+    md = read_model_description(str(fmu))
+    out = {}
+    for v in md.modelVariables:
+        if v.causality == "parameter":
+            lo = float(v.min) if v.min is not None else -math.inf
+            hi = float(v.max) if v.max is not None else math.inf
+            out[v.name] = ParameterInfo(v.name, v.type, lo, hi)
+    return out
+
+
+def _fail(source: str, key: str, message: str) -> None:
+    raise ScenarioError(f"{source}: {key}: {message}")
+
+
+def _allowed(key: str, choices: set[str] | list[str]) -> str:
+    close = difflib.get_close_matches(key, list(choices), n=1)
+    hint = f"did you mean {close[0]!r}? " if close else ""
+    return f"unknown key; {hint}allowed: {', '.join(sorted(choices))}"
+
+
+def _check_keys(source: str, where: str, table: dict[str, Any], allowed: set[str]) -> None:
+    for key in table:
+        if key not in allowed:
+            _fail(source, f"{where}{key}", _allowed(key, allowed))
+
+
+def _number(source: str, key: str, value: Any, minimum: float | None = None, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        _fail(source, key, f"must be a number, not {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        _fail(source, key, f"must be finite, not {value}")
+    if positive and value <= 0:
+        _fail(source, key, f"must be > 0, not {value}")
+    if minimum is not None and value < minimum:
+        _fail(source, key, f"must be >= {minimum}, not {value}")
+    return value
+
+
+def _typed(source: str, key: str, info: ParameterInfo, value: Any) -> Any:
+    if info.type == "Boolean":
+        if not isinstance(value, bool):
+            _fail(source, key, f"is a Boolean: true or false, not {value!r}")
+        return value
+    if info.type == "Integer":
+        if isinstance(value, bool) or not isinstance(value, int):
+            _fail(source, key, f"is an Integer, not {value!r}")
+    elif isinstance(value, bool) or not isinstance(value, (int, float)):
+        _fail(source, key, f"is a Real (a number), not {value!r}")
+    if not math.isfinite(value):
+        _fail(source, key, f"must be finite, not {value}")
+    if not info.min <= value <= info.max:
+        _fail(source, key, f"{value} is outside the allowed range [{info.min:g}, {info.max:g}]")
+    return float(value) if info.type == "Real" else int(value)
+
+
+def _elements(base: str, params: dict[str, ParameterInfo]) -> list[str]:
+    """The element names of array `base` in document order (b -> b[1], ..., b[4])."""
+    return [name for name in params if (m := ELEMENT_RE.match(name)) and m.group(1) == base]
+
+
+def _flatten(source: str, section: str, table: dict[str, Any], params: dict[str, ParameterInfo]) -> dict[str, Any]:
+    """Scenario keys (elements or whole arrays) -> {element name: typed value}."""
+    flat: dict[str, Any] = {}
+    bases = {m.group(1) for name in params if (m := ELEMENT_RE.match(name))}
+    for key, value in table.items():
+        where = f"[{section}] {key}"
+        if key in params:
+            flat[key] = _typed(source, where, params[key], value)
+        elif key in bases:
+            names = _elements(key, params)
+            shape_2d = bool(ELEMENT_RE.match(names[0]).group(3))
+            values = [x for row in value for x in row] if shape_2d and isinstance(value, list) and \
+                all(isinstance(row, list) for row in value) else value
+            if not isinstance(values, list) or len(values) != len(names):
+                _fail(source, where, f"is an array of {len(names)} values ({names[0]} .. {names[-1]}), "
+                                     f"not {value!r}")
+            for name, item in zip(names, values):
+                flat[name] = _typed(source, f"[{section}] {name}", params[name], item)
+        else:
+            _fail(source, where, _allowed(key, set(params) | bases))
+    return flat
+
+
+def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
+    _check_keys(source, "[metrics] ", table, METRICS_KEYS)
+    config = MetricsConfig()
+    if "after" in table:
+        config.after = _number(source, "[metrics] after", table["after"], minimum=0.0)
+    for key in ("band", "input_limit"):
+        if key in table:
+            value = table[key]
+            if not isinstance(value, list) or len(value) != 4:
+                _fail(source, f"[metrics] {key}", f"must be a list of 4 numbers (z, phi, theta, psi), not {value!r}")
+            numbers = []
+            for i, x in enumerate(value):
+                if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0:
+                    _fail(source, f"[metrics] {key}[{i + 1}]", f"must be a number > 0 (inf allowed), not {x!r}")
+                numbers.append(float(x))
+            setattr(config, key, numbers)
+    return config
+
+
+def _variables(source: str, table: dict[str, Any], fmus: dict[str, Path]) -> list[str] | None:
+    _check_keys(source, "[output] ", table, OUTPUT_KEYS)
+    value = table.get("variables", "all")
+    if value == "all":
+        return None
+    if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
+        _fail(source, "[output] variables", f"must be \"all\" or a list of \"plant.NAME\"/\"controller.NAME\", not {value!r}")
+    known = {f"{section}.{v.name}" for section, path in fmus.items()
+             for v in read_model_description(str(path)).modelVariables if v.type == "Real"}
+    for name in value:
+        if name not in known:
+            _fail(source, "[output] variables", f"{name!r} is not a Real variable; {_allowed(name, known)}")
+    return value
+
+
+def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
+    """A checked Scenario from the TOML's tables; fmus maps 'plant'/'controller' to .fmu paths."""
+    _check_keys(source, "", data, TOP_KEYS)
+    sim = data.get("simulation", {})
+    for table_name in ("simulation", "plant", "controller", "metrics", "output"):
+        if not isinstance(data.get(table_name, {}), dict):
+            _fail(source, f"[{table_name}]", "must be a table")
+    _check_keys(source, "[simulation] ", sim, SIMULATION_KEYS)
+    start = _number(source, "[simulation] start_time", sim.get("start_time", 0.0))
+    stop = _number(source, "[simulation] stop_time", sim.get("stop_time", 40.0))
+    step = _number(source, "[simulation] step", sim.get("step", 1e-3), positive=True)
+    if stop <= start:
+        _fail(source, "[simulation] stop_time", f"{stop} must be after start_time {start}")
+    if abs((stop - start) / step - round((stop - start) / step)) > 1e-6:
+        _fail(source, "[simulation] step", f"{step} s must divide stop_time - start_time = {stop - start} s")
+    coupling = sim.get("coupling", "gauss-seidel")
+    if coupling not in COUPLINGS:
+        _fail(source, "[simulation] coupling", f"{coupling!r} is not one of {', '.join(COUPLINGS)}")
+    sections = {s: _flatten(source, s, data.get(s, {}), interface(fmus[s])) for s in FMU_SECTIONS}
+    name = data.get("name", Path(source).stem)
+    if not isinstance(name, str) or not re.fullmatch(r"[\w.-]+", name):
+        _fail(source, "name", f"must be a word (letters, digits, . _ -), not {name!r}")
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        _fail(source, "description", "must be a string")
+    return Scenario(name=name, description=description, source=source, start_time=start, stop_time=stop,
+                    step=step, coupling=coupling, plant=sections["plant"], controller=sections["controller"],
+                    metrics=_metrics(source, data.get("metrics", {})),
+                    variables=_variables(source, data.get("output", {}), fmus))
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """'plant.b[2]=0.3' -> ('plant.b[2]', 0.3); the value is read as TOML (numbers, true, [lists])."""
+    if "=" not in text:
+        raise ScenarioError(f"--set {text!r}: expected NAME=VALUE, e.g. plant.b[2]=0.3")
+    key, raw = (s.strip() for s in text.split("=", 1))
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    return key, value
+
+
+def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    """A copy of the TOML tables with each --set applied to its section."""
+    data = copy.deepcopy(data)
+    for text in overrides:
+        key, value = parse_override(text)
+        section, _, name = key.partition(".")
+        if not name:
+            raise ScenarioError(f"--set {text!r}: name the section: plant.NAME, controller.NAME, "
+                                f"simulation.NAME or metrics.NAME")
+        if section not in {"plant", "controller", "simulation", "metrics"}:
+            raise ScenarioError(f"--set {text!r}: {_allowed(section, {'plant', 'controller', 'simulation', 'metrics'})}")
+        data.setdefault(section, {})[name] = value
+    return data
+
+
+def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: no such scenario file") from None
+    except tomllib.TOMLDecodeError as error:
+        raise ScenarioError(f"{path}: not valid TOML: {error}") from None
+    return parse(apply_overrides(data, overrides or []), str(path), fmus)
