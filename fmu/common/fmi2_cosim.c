@@ -332,8 +332,8 @@ static void *address(Instance *inst, const VariableInfo *info) {
 // May this variable be written now? One sentence if not.
 static int writable(Instance *inst, const char *function, const VariableInfo *info) {
     if (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL) {
-        logError(&inst->log, "%s: Variable %s is an %s and cannot be set.", function, info->name,
-                 info->causality == CAUSALITY_OUTPUT ? "output" : "local variable");
+        logError(&inst->log, "%s: Variable %s is %s and cannot be set.", function, info->name,
+                 info->causality == CAUSALITY_OUTPUT ? "an output" : "a local variable");
         return 0;
     }
     if (info->causality == CAUSALITY_PARAMETER && info->variability == VARIABILITY_FIXED &&
@@ -418,6 +418,8 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     size_t i;
     ENTER("fmi2SetReal", MASK_SET);
     CHECK_ARRAYS("fmi2SetReal");
+    // Before the loop: a fault at element i leaves elements 0..i-1 written.
+    if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetReal", vr[i], TYPE_REAL);
         logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetReal(vr=%u, value=%.17g)", (unsigned)vr[i], value[i]);
@@ -425,7 +427,6 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
             return fmi2Error;
         *(double *)address(inst, info) = value[i];
     }
-    if (nvr > 0) invalidateValues(inst);
     return fmi2OK;
 }
 
@@ -433,6 +434,8 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     size_t i;
     ENTER("fmi2SetInteger", MASK_SET);
     CHECK_ARRAYS("fmi2SetInteger");
+    // Before the loop: a fault at element i leaves elements 0..i-1 written.
+    if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetInteger", vr[i], TYPE_INTEGER);
         logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetInteger(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
@@ -440,7 +443,6 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
             return fmi2Error;
         *(fmi2Integer *)address(inst, info) = value[i];
     }
-    if (nvr > 0) invalidateValues(inst);
     return fmi2OK;
 }
 
@@ -448,13 +450,14 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     size_t i;
     ENTER("fmi2SetBoolean", MASK_SET);
     CHECK_ARRAYS("fmi2SetBoolean");
+    // Before the loop: a fault at element i leaves elements 0..i-1 written.
+    if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetBoolean", vr[i], TYPE_BOOLEAN);
         logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetBoolean(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
         if (!info || !writable(inst, "fmi2SetBoolean", info)) return fmi2Error;
         *(fmi2Boolean *)address(inst, info) = value[i] ? fmi2True : fmi2False;
     }
-    if (nvr > 0) invalidateValues(inst);
     return fmi2OK;
 }
 
