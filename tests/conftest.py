@@ -1,0 +1,69 @@
+"""Session fixtures of the FMU tests: build.py runs once, each .fmu is
+extracted once, and `new` hands out instances (fmpy FMU2Slave with a
+capturing logger, see fmu_support.py) that are freed after the test.
+
+QRISE_FMU_DIR=<folder> makes the session use the .fmu files in that folder as
+they are, without building (test_fmu_sanitize.py points it at the ASan/UBSan
+build)."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Callable, Iterator, Mapping
+
+import pytest
+
+from fmu_support import CONTROLLER, PLANT, Fmu, Instance, initialize, instantiate, load_fmu
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session")
+def fmu_paths() -> dict[str, Path]:
+    """build/fmus/<Model>.fmu of both models, built once per session."""
+    given = os.environ.get("QRISE_FMU_DIR")
+    if given:
+        folder = Path(given)
+    else:
+        result = subprocess.run([sys.executable, str(ROOT / "build.py")], cwd=ROOT, capture_output=True, text=True)
+        if result.returncode != 0:
+            pytest.fail(f"build.py failed:\n{result.stderr}", pytrace=False)
+        folder = ROOT / "build" / "fmus"
+    return {name: folder / f"{name}.fmu" for name in (PLANT, CONTROLLER)}
+
+
+@pytest.fixture(scope="session")
+def fmus(fmu_paths: dict[str, Path], tmp_path_factory: pytest.TempPathFactory) -> dict[str, Fmu]:
+    root = tmp_path_factory.mktemp("fmus")
+    return {name: load_fmu(path, root) for name, path in fmu_paths.items()}
+
+
+@pytest.fixture(scope="session")
+def plant(fmus: dict[str, Fmu]) -> Fmu:
+    return fmus[PLANT]
+
+
+@pytest.fixture(scope="session")
+def controller(fmus: dict[str, Fmu]) -> Fmu:
+    return fmus[CONTROLLER]
+
+
+NewInstance = Callable[..., Instance]
+
+
+@pytest.fixture
+def new() -> Iterator[NewInstance]:
+    """new(fmu, values=None, init=True, name=...) -> Instance, freed at teardown."""
+    made: list[Instance] = []
+
+    def make(fmu: Fmu, values: Mapping[str, float | int | bool] | None = None, init: bool = True,
+             name: str | None = None, logging_on: bool = False) -> Instance:
+        inst = instantiate(fmu, name or f"{fmu.name}{len(made)}", logging_on)
+        made.append(inst)
+        return initialize(inst, values) if init else inst
+
+    yield make
+    for inst in made:
+        inst.free()

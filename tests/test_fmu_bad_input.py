@@ -1,0 +1,324 @@
+"""Bad input (issue 2): each gives the status FMI prescribes and one logged
+sentence naming the variable or value, nothing crashes, and the instance stays
+usable where FMI says it does. test_fmu_sanitize.py reruns this file against
+the ASan/UBSan build."""
+from __future__ import annotations
+
+import ctypes
+import math
+import random
+
+import pytest
+from fmpy.fmi2 import fmi2FMUstate, fmi2Real, fmi2Boolean, fmi2ValueReference
+
+from fmu_support import (CONTROLLER, DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, PLANT, TERMINATED,
+                         capturing_callbacks, vector)
+
+MODELS = [PLANT, CONTROLLER]
+ILLEGAL = "Illegal call sequence"
+
+
+# ------------------------------------------------------------------ call order
+
+def _doStep(inst):
+    return inst.raw("fmi2DoStep", inst.slave.component, 0.0, 0.001, 1)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_doStep_before_initialization(fmus, new, model):
+    inst = new(fmus[model], init=False)
+    assert _doStep(inst) == ERROR
+    assert inst.last() == "fmi2DoStep: Illegal call sequence: it must not be called in state Instantiated."
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_exitInitializationMode_twice(fmus, new, model):
+    inst = new(fmus[model])
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
+    assert inst.last().startswith(f"fmi2ExitInitializationMode: {ILLEGAL}")
+    assert _doStep(inst) == OK    # still usable
+
+
+@pytest.mark.parametrize("function, args, state", [
+    ("fmi2EnterInitializationMode", (), "init"),
+    ("fmi2SetupExperiment", (0, 0.0, 0.0, 0, 0.0), "init"),
+    ("fmi2GetReal", (None, 0, None), "instantiated"),
+    ("fmi2Terminate", (), "instantiated"),
+    ("fmi2DoStep", (0.0, 0.001, 1), "terminated"),
+    ("fmi2SetReal", (None, 0, None), "terminated"),
+    ("fmi2GetRealStatus", (LAST_SUCCESSFUL_TIME, None), "init"),
+])
+def test_calls_out_of_order(plant, new, function, args, state):
+    inst = new(plant, init=state != "instantiated")
+    if state == "init":
+        inst.slave.reset()
+        inst.slave.enterInitializationMode()
+    elif state == "terminated":
+        inst.slave.terminate()
+    assert inst.raw(function, inst.slave.component, *args) == ERROR
+    assert inst.last().startswith(f"{function}: {ILLEGAL}: it must not be called in state ")
+
+
+# ------------------------------------------------------------------ NULL pointers
+
+@pytest.mark.parametrize("model", MODELS)
+def test_null_instance_is_an_error_not_a_crash(fmus, new, model):
+    inst = new(fmus[model])
+    value = fmi2Real()
+    for function, args in [("fmi2DoStep", (0.0, 0.1, 1)), ("fmi2Terminate", ()), ("fmi2Reset", ()),
+                           ("fmi2GetRealStatus", (LAST_SUCCESSFUL_TIME, ctypes.byref(value)))]:
+        assert inst.raw(function, None, *args) == ERROR
+    inst.slave._functions["fmi2FreeInstance"](None)
+
+
+@pytest.mark.parametrize("function, args, argument", [
+    ("fmi2GetReal", lambda vr, out: (None, 1, out), "vr"),
+    ("fmi2GetReal", lambda vr, out: (vr, 1, None), "value"),
+    ("fmi2SetReal", lambda vr, out: (vr, 1, None), "value"),
+    ("fmi2GetInteger", lambda vr, out: (vr, 1, None), "value"),
+    ("fmi2SetBoolean", lambda vr, out: (None, 1, None), "vr"),
+    ("fmi2GetFMUstate", lambda vr, out: (None,), "FMUstate"),
+    ("fmi2SetFMUstate", lambda vr, out: (None,), "FMUstate"),
+    ("fmi2FreeFMUstate", lambda vr, out: (None,), "FMUstate"),
+    ("fmi2SerializedFMUstateSize", lambda vr, out: (None, None), "FMUstate"),
+    ("fmi2DeSerializeFMUstate", lambda vr, out: (None, 10, None), "serializedState"),
+    ("fmi2GetRealStatus", lambda vr, out: (LAST_SUCCESSFUL_TIME, None), "value"),
+    ("fmi2GetBooleanStatus", lambda vr, out: (TERMINATED, None), "value"),
+    ("fmi2SetDebugLogging", lambda vr, out: (1, 1, None), "categories"),
+])
+@pytest.mark.parametrize("model", MODELS)
+def test_null_arguments(fmus, new, model, function, args, argument):
+    inst = new(fmus[model])
+    vr = (fmi2ValueReference * 1)(0)
+    out = (fmi2Real * 1)()
+    assert inst.raw(function, inst.slave.component, *args(vr, out)) == ERROR
+    assert inst.last() == f"{function}: Argument {argument} must not be NULL."
+    assert _doStep(inst) == OK
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_instantiate_refuses_null_and_foreign_arguments(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu, init=False)
+    instantiate = inst.slave._functions["fmi2Instantiate"]
+    callbacks, log = capturing_callbacks()
+    guid, where = fmu.md.guid.encode(), fmu.unzipdir.as_uri().encode()
+    assert instantiate(b"x", 1, guid, where, None, 0, 0) is None
+    assert instantiate(None, 1, guid, where, ctypes.byref(callbacks), 0, 0) is None
+    assert log[-1][2] == "fmi2Instantiate: Argument instanceName must be a non-empty string."
+    assert instantiate(b"x", 1, None, where, ctypes.byref(callbacks), 0, 0) is None
+    assert log[-1][2].startswith('fmi2Instantiate: Argument fmuGUID = "(NULL)" does not match')
+    assert instantiate(b"x", 1, b"{not-it}", where, ctypes.byref(callbacks), 0, 0) is None
+    assert '"{not-it}"' in log[-1][2]
+    assert instantiate(b"x", 0, guid, where, ctypes.byref(callbacks), 0, 0) is None
+    assert "supports Co-Simulation only" in log[-1][2]
+
+
+# ------------------------------------------------------------------ value references and values
+
+@pytest.mark.parametrize("model", MODELS)
+def test_unknown_value_references(fmus, new, model):
+    inst = new(fmus[model])
+    for call, value in [(inst.slave.getReal, None), (inst.slave.setReal, [1.0]),
+                        (inst.slave.getInteger, None), (inst.slave.getBoolean, None)]:
+        args = ([9999],) if value is None else ([9999], value)
+        assert inst.status_of(call, *args) == ERROR
+        assert inst.last().endswith("Unknown value reference 9999.")
+    assert inst.status_of(inst.slave.getString, [0]) == ERROR
+    assert "has no String variables" in inst.last()
+    real = fmus[model].variables("parameter", "Real")[0]
+    assert inst.status_of(inst.slave.getInteger, [real.valueReference]) == ERROR
+    assert inst.last() == (f"fmi2GetInteger: Value reference {real.valueReference} is the Real variable "
+                           f"{real.name}, not a Integer.")
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("model", MODELS)
+def test_nan_and_inf_into_every_input_and_parameter(fmus, new, model, bad):
+    fmu = fmus[model]
+    inst = new(fmu, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    for v in fmu.variables("parameter", "Real") + fmu.variables("input", "Real"):
+        before = inst.get1(v.name)
+        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
+        assert inst.last().startswith(f"fmi2SetReal: Variable {v.name} cannot be set to ")
+        assert inst.last().endswith("inputs and parameters must be finite.")
+        assert inst.get1(v.name) == before
+    inst.slave.exitInitializationMode()
+    for v in fmu.variables("input", "Real"):
+        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
+        assert v.name in inst.last()
+    assert _doStep(inst) == OK
+
+
+def test_integer_out_of_range_names_the_variable(controller, new):
+    inst = new(controller, init=False)
+    inst.slave.enterInitializationMode()
+    assert inst.status_of(inst.slave.setInteger, [controller.vr("reference")], [7]) == ERROR
+    assert inst.last() == "fmi2SetInteger: Variable reference = 7 is outside its range [0, 1]."
+
+
+# ------------------------------------------------------------------ non-physical parameters
+
+PLANT_BAD = [("m", 0.0, "kg"), ("m", -6.8, "kg"), ("l", 0.0, "m"), ("Jx", -1.0, "kg m2"), ("Jy", 0.0, "kg m2"),
+             ("Jz", -0.011, "kg m2"), ("b[1]", 0.0, ""), ("b[3]", -0.7, ""), ("sigma_d[2]", -0.5, "rad/s2"),
+             ("T_d", 0.0, "s"), ("T_d", -0.01, "s"), ("h_int", 0.0, "s"), ("h_int", -0.001, "s"),
+             ("g_grav", 0.0, "m/s2")]
+CONTROLLER_BAD = [("m", 0.0, "kg"), ("l", -0.5, "m"), ("Jx", 0.0, "kg m2"), ("Jy", -1.0, "kg m2"),
+                  ("Jz", 0.0, "kg m2"), ("h_int", 0.0, "s"), ("k1[2]", -1.0, "1/s"), ("alpha1[1]", 0.0, "1/s")]
+
+
+def _rejected_then_corrected(inst, name, bad, unit, verb):
+    v = inst.fmu.var(name)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    inst.set({name: bad})
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
+    assert inst.last().startswith(f"Parameter {name} = {bad:g} {unit}".rstrip() + " ")
+    assert verb in inst.last()
+    inst.set({name: float(v.start)})     # still in initialization mode: correct it
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == OK
+    assert _doStep(inst) == OK
+
+
+@pytest.mark.parametrize("name, bad, unit", PLANT_BAD)
+def test_plant_rejects_non_physical_parameters(plant, new, name, bad, unit):
+    _rejected_then_corrected(new(plant, init=False), name, bad, unit, "must be >")
+
+
+@pytest.mark.parametrize("name, bad, unit", CONTROLLER_BAD)
+def test_controller_rejects_non_physical_parameters(controller, new, name, bad, unit):
+    _rejected_then_corrected(new(controller, init=False), name, bad, unit, "must be > 0")
+
+
+def test_every_fault_gets_its_own_sentence(plant, new):
+    inst = new(plant, init=False)
+    inst.slave.enterInitializationMode()
+    inst.set({"m": 0.0, "b[4]": -1.0, "x0[3]": 2.0})
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
+    text = inst.messages()
+    assert "Parameter m = 0 kg" in text and "Parameter b[4] = -1" in text
+    assert "Parameter x0[3] = 2 rad violates Assumption 1: |theta(0)| must be < pi/2." in text
+
+
+# ------------------------------------------------------------------ doStep arguments
+
+@pytest.mark.parametrize("model", MODELS)
+def test_doStep_from_the_wrong_communication_point_or_of_negative_size(fmus, new, model):
+    inst = new(fmus[model])
+    c = inst.slave.component
+    assert inst.raw("fmi2DoStep", c, 0.5, 0.1, 1) == ERROR
+    assert inst.last() == "fmi2DoStep: currentCommunicationPoint = 0.5 does not match the FMU's time 0."
+    assert inst.raw("fmi2DoStep", c, 0.0, -0.1, 1) == ERROR
+    assert inst.last() == "fmi2DoStep: communicationStepSize = -0.1 must be finite and >= 0."
+    assert inst.raw("fmi2DoStep", c, 0.0, math.nan, 1) == ERROR
+    assert inst.raw("fmi2DoStep", c, math.nan, 0.1, 1) == ERROR
+    assert inst.raw("fmi2DoStep", c, 0.0, 0.1, 1) == OK
+    assert inst.raw("fmi2DoStep", c, 0.0, 0.1, 1) == ERROR    # time is 0.1 now
+    assert "does not match the FMU's time 0.1" in inst.last()
+
+
+# ------------------------------------------------------------------ serialized states
+
+def _deserialize(inst, data: bytes) -> int:
+    state = fmi2FMUstate()
+    buffer = ctypes.create_string_buffer(data, len(data))
+    status = inst.raw("fmi2DeSerializeFMUstate", inst.slave.component, buffer, len(data), ctypes.byref(state))
+    assert (state.value is None) == (status != OK)
+    return status
+
+
+@pytest.fixture
+def states(fmus, new):
+    """The serialized state of each model, after a few steps."""
+    out = {}
+    for model in MODELS:
+        inst = new(fmus[model])
+        inst.slave.doStep(0.0, 0.01)
+        state = inst.slave.getFMUstate()
+        out[model] = inst.slave.serializeFMUstate(state)
+        inst.slave.freeFMUstate(state)
+    return out
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_deserializing_bad_states(fmus, new, states, model):
+    inst = new(fmus[model])
+    good, other = states[model], states[PLANT if model == CONTROLLER else CONTROLLER]
+    rng = random.Random(2012)
+    cases = [
+        (good[:-1], "a state of"), (good[:40], "is truncated"), (b"", "is truncated"),
+        (other, "belongs to the FMU with GUID"),
+        (bytes(rng.getrandbits(8) for _ in range(len(good))), "does not start with the magic"),
+        (good[:8] + bytes(rng.getrandbits(8) for _ in range(len(good) - 8)), "format version"),
+        (good + b"\0", "a state of"),
+    ]
+    for data, words in cases:
+        assert _deserialize(inst, data) == ERROR
+        assert inst.last().startswith("fmi2DeSerializeFMUstate: The serialized state ")
+        assert words in inst.last(), inst.last()
+    assert _deserialize(inst, good) == OK     # the instance is still usable
+
+
+def test_corrupt_machine_state_is_refused(plant, new, states):
+    inst = new(plant)
+    data = bytearray(states[PLANT])
+    # The snapshot ends: int machineState, terminated, valuesValid, 4 bytes of padding, double lastSuccessfulTime.
+    pos = len(data) - 24
+    assert data[pos:pos + 4] == (8).to_bytes(4, "little")    # StepComplete
+    data[pos:pos + 4] = (999).to_bytes(4, "little")
+    assert _deserialize(inst, bytes(data)) == ERROR
+    assert inst.last() == "fmi2DeSerializeFMUstate: The serialized state is corrupt: unknown machine state 999."
+
+
+# ------------------------------------------------------------------ Assumption 1
+
+def test_roll_reaching_pi_over_2_discards_and_terminates(plant, new):
+    inst = new(plant, {"u[2]": 40.0})
+    phi = plant.vr("x[2]")
+    t, status = 0.0, OK
+    while status == OK and t < 2.0:
+        status = inst.raw("fmi2DoStep", inst.slave.component, t, 0.1, 1)
+        t = round(t + 0.1, 10) if status == OK else t
+    assert status == DISCARD
+    assert inst.slave.getBooleanStatus(TERMINATED) is True
+    last = inst.slave.getRealStatus(LAST_SUCCESSFUL_TIME)
+    assert t < last < t + 0.1
+    text = inst.last()
+    assert text.startswith("Assumption 1 violated: |phi| reached pi/2 at t = ")
+    assert f"the plant stops at t = {last:.6f} s, its last valid state." in text
+    assert inst.log[-1][0] == DISCARD and inst.log[-1][1] == "logStatusDiscard"
+    assert abs(inst.reals([phi])[0]) < math.pi / 2   # outputs of the last valid state
+    assert inst.raw("fmi2DoStep", inst.slave.component, t, 0.1, 1) == ERROR
+    assert ILLEGAL in inst.last() and "StepFailed" in inst.last()
+    inst.slave.terminate()
+    assert inst.slave.getBooleanStatus(TERMINATED) is True
+
+
+def test_pitch_reaching_pi_over_2_names_theta(plant, new):
+    inst = new(plant, {"u[3]": -60.0})
+    status, t = OK, 0.0
+    while status == OK and t < 2.0:
+        status = inst.raw("fmi2DoStep", inst.slave.component, t, 0.25, 1)
+        t += 0.25
+    assert status == DISCARD
+    assert inst.last().startswith("Assumption 1 violated: |theta| reached pi/2")
+
+
+def test_controller_refuses_a_singular_measurement(controller, new):
+    inst = new(controller)
+    inst.slave.setReal([controller.vr("x[2]")], [math.pi / 2])
+    assert inst.status_of(inst.slave.getReal, [controller.vr("u[1]")]) == ERROR
+    assert inst.last().startswith("Input x[2] (phi) = 1.5708 rad violates Assumption 1")
+    inst.slave.setReal([controller.vr("x[2]")], [0.1])
+    assert all(math.isfinite(u) for u in inst.slave.getReal([controller.vr(n) for n in vector("u")]))
+
+
+def test_a_failed_set_keeps_the_outputs_consistent_with_what_was_written(plant, new):
+    inst = new(plant)
+    xddot_z = plant.vr("xddot[1]")
+    before = inst.reals([xddot_z])[0]      # values are cached now
+    assert inst.status_of(inst.slave.setReal, [plant.vr("u[1]"), 9999], [200.0, 0.0]) == ERROR
+    assert inst.get1("u[1]") == 200.0       # FMI leaves the first element written
+    assert inst.reals([xddot_z])[0] > before + 10

@@ -1,0 +1,103 @@
+"""Both FMUs pass fmpy validate, and every variable is readable and writable
+exactly where its causality and variability allow (issue 2, Tests)."""
+from __future__ import annotations
+
+import math
+
+import pytest
+from fmpy.validation import validate_fmu
+
+from fmu_support import CONTROLLER, ERROR, OK, PLANT
+
+MODELS = [PLANT, CONTROLLER]
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmpy_validate_passes(fmu_paths, model):
+    assert validate_fmu(str(fmu_paths[model])) == []
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_every_variable_is_readable_and_finite(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    in_init = {v.name: inst.get1(v.name) for v in fmu.variables()}
+    inst.slave.exitInitializationMode()
+    inst.slave.doStep(0.0, 0.01)
+    after_step = {v.name: inst.get1(v.name) for v in fmu.variables()}
+    for values in (in_init, after_step):
+        assert all(math.isfinite(x) for x in values.values()), values
+    for v in fmu.variables():
+        if v.start is not None:
+            start = {"true": 1.0, "false": 0.0}.get(v.start, None)
+            assert in_init[v.name] == (float(v.start) if start is None else start), v.name
+
+
+def _changed(v):
+    """A valid value other than the start value: the check that a write lands."""
+    if v.type == "Boolean":
+        return v.start != "true"
+    if v.type == "Integer":
+        return 1 - int(v.start) if v.max is not None else int(v.start) + 1
+    return float(v.start) * 1.01 + 0.001
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_parameters_and_inputs_are_writable_in_initialization_mode(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    for v in fmu.variables("parameter") + fmu.variables("input"):
+        value = _changed(v)
+        inst.set({v.name: value})
+        assert inst.get1(v.name) == pytest.approx(float(value), rel=0, abs=0), v.name
+    assert inst.log == []
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_outputs_and_locals_are_refused_with_a_sentence(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu)
+    for v in fmu.variables("output") + fmu.variables("local"):
+        assert inst.status_of(inst.slave.setReal, [v.valueReference], [0.0]) == ERROR
+        kind = "an output" if v.causality == "output" else "a local variable"
+        assert f"fmi2SetReal: Variable {v.name} is {kind} and cannot be set." == inst.last()
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fixed_parameters_are_refused_after_initialization(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu)
+    for v in fmu.variables("parameter"):
+        assert v.variability == "fixed"
+        setter = {"Real": inst.slave.setReal, "Integer": inst.slave.setInteger, "Boolean": inst.slave.setBoolean}[v.type]
+        before = inst.get1(v.name)
+        assert inst.status_of(setter, [v.valueReference], [_changed(v)]) == ERROR
+        assert f"Variable {v.name} is a fixed parameter" in inst.last()
+        assert inst.get1(v.name) == before
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_inputs_stay_writable_after_initialization(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu)
+    for v in fmu.variables("input"):
+        assert inst.status_of(inst.slave.setReal, [v.valueReference], [0.05]) == OK
+        assert inst.get1(v.name) == 0.05
+    inst.slave.doStep(0.0, 0.001)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_reset_returns_to_the_start_values(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu)
+    inst.slave.doStep(0.0, 0.05)
+    inst.slave.reset()
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    for v in fmu.variables("parameter") + fmu.variables("input"):
+        start = {"true": 1.0, "false": 0.0}.get(v.start)
+        assert inst.get1(v.name) == (float(v.start) if start is None else start)
