@@ -47,6 +47,35 @@ class Variable:
     description: str
 
 
+# fmpy's native logger proxy keeps one Python logger per process, so every
+# instance shares this dispatcher, which routes each message by the
+# componentEnvironment the instance was given to that instance's list.
+_LOG_SINKS: dict[int, list[str]] = {}
+
+
+def _dispatch(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
+    text = message.decode("utf-8", "replace")
+    sink = _LOG_SINKS.get(env or 0)
+    if sink is None:
+        print(f"[{STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status}] "
+              f"{instance.decode('utf-8', 'replace') if instance else ''}: {text}")
+    else:
+        sink.append(text)
+
+
+_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
+try:
+    from fmpy.logging import addLoggerProxy as _proxy
+except (ImportError, OSError, AttributeError):
+    _proxy = None
+
+
+def _register(sink: list[str]) -> int:
+    key = max(_LOG_SINKS, default=0) + 1
+    _LOG_SINKS[key] = sink
+    return key
+
+
 @functools.cache
 def _extracted(path: str, mtime_ns: int) -> str:
     """Extract an FMU once per process (and again only if the file changed)."""
@@ -89,22 +118,19 @@ class FMU:
     # ---- logging
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
-        def logger(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
-            self.messages.append(message.decode("utf-8", "replace"))
-
         callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        callbacks.logger = _DISPATCH
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:  # fmpy's native proxy formats the variadic message before Python sees it
-            from fmpy.logging import addLoggerProxy
-            addLoggerProxy(ctypes.byref(callbacks))
-        except (ImportError, OSError, AttributeError):
-            pass
+        self._sink_key = _register(self.messages)
+        callbacks.componentEnvironment = self._sink_key
+        if _proxy is not None:  # fmpy's native proxy formats the variadic message before Python sees it
+            _proxy(ctypes.byref(callbacks))
         return callbacks
 
     def take_messages(self) -> list[str]:
-        messages, self.messages = self.messages, []
+        messages = list(self.messages)
+        self.messages.clear()  # the same list object stays registered with the dispatcher
         return messages
 
     def check(self, function: str, status: int) -> int:
@@ -133,6 +159,7 @@ class FMU:
         if self.component is not None:
             self.slave.freeInstance()
             self.component = None
+            _LOG_SINKS.pop(self._sink_key, None)
 
     # ---- values by name
 

@@ -86,10 +86,10 @@ def _fail(source: str, key: str, message: str) -> None:
     raise ScenarioError(f"{source}: {key}: {message}")
 
 
-def _allowed(key: str, choices: set[str] | list[str]) -> str:
+def _allowed(key: str, choices: set[str] | list[str], shown: set[str] | None = None) -> str:
     close = difflib.get_close_matches(key, list(choices), n=1)
     hint = f"did you mean {close[0]!r}? " if close else ""
-    return f"unknown key; {hint}allowed: {', '.join(sorted(choices))}"
+    return f"unknown key; {hint}allowed: {', '.join(sorted(shown or choices))}"
 
 
 def _check_keys(source: str, where: str, table: dict[str, Any], allowed: set[str]) -> None:
@@ -152,7 +152,8 @@ def _flatten(source: str, section: str, table: dict[str, Any], params: dict[str,
             for name, item in zip(names, values):
                 flat[name] = _typed(source, f"[{section}] {name}", params[name], item)
         else:
-            _fail(source, where, _allowed(key, set(params) | bases))
+            scalars = {n for n in params if not ELEMENT_RE.match(n)}
+            _fail(source, where, _allowed(key, scalars | bases, scalars | {f"{b}[..]" for b in bases}))
     return flat
 
 

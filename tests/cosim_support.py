@@ -1,0 +1,22 @@
+"""Shared by the cosim tests: one Simulator per test module, scenarios by name."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from cosim.fmu import DEFAULT_FMU_DIR
+from cosim.run import load_scenario
+from cosim.scenario import Scenario
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ROOT / "scenarios"
+
+
+def ensure_fmus() -> None:
+    if not all((DEFAULT_FMU_DIR / f"{m}.fmu").is_file() for m in ("QuadrotorPlant", "RiseController")):
+        subprocess.run([sys.executable, str(ROOT / "build.py")], check=True)
+
+
+def scenario(name: str, *overrides: str) -> Scenario:
+    return load_scenario(SCENARIOS / f"{name}.toml", list(overrides))
