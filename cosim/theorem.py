@@ -230,7 +230,7 @@ def _reference_from_inputs(controller: Values) -> bool:
 def _rhs(bound: ChannelBound, alpha2: float, eps: float) -> float | None:
     if bound.zeta_Nd is None or bound.zeta_Nd_dot is None or eps >= 1.0:
         return None
-    return (bound.zeta_Nd + bound.zeta_Nd_dot / alpha2) / (1.0 - eps)
+    return float((bound.zeta_Nd + bound.zeta_Nd_dot / alpha2) / (1.0 - eps))
 
 
 def beta_condition(bounds: Sequence[ChannelBound], epsilon: Epsilon, controller: Values) -> list[BetaCheck]:
