@@ -141,7 +141,8 @@ def test_plant_accelerations_equal_casadi(plant: Slave) -> None:
         gu = np.asarray(sym.g(x, p, b) @ u).ravel()
         scale = np.abs(f) + np.abs(gu) + np.abs(d_expected)  # the sum cancels: relative to its terms
         np.testing.assert_allclose(d, d_expected, rtol=0, atol=1e-12 * np.abs(dist[:8]).sum() + 1e-300)
-        np.testing.assert_allclose(xddot, expected, rtol=0, atol=1e-12 * scale.max())
+        err = np.abs(xddot - expected)
+        assert np.all(err <= 1e-12 * scale), f"xddot off by {err} on term scales {scale}"
 
 
 # ----------------------------------------------------------------- (2) trajectory
