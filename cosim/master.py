@@ -24,10 +24,33 @@ from typing import Callable
 
 import numpy as np
 
-from .fmu import DISCARD, FMU, STATUS_NAMES, FMUError, fmu_path
+from .fmu import DISCARD, FMU, REPO_ROOT, STATUS_NAMES, FMUError, fmu_path
 from .scenario import FMU_SECTIONS, Scenario, ScenarioError
 
 ProgressCallback = Callable[[int, int], None]
+NATIVE_LOOP = REPO_ROOT / "build" / "lib" / "libcosimloop.so"
+CHUNK = 4000   # steps per call into the native loop, between progress updates
+
+
+class _LoopSpec(ctypes.Structure):
+    """Mirror of LoopSpec in cosim/native/cosim_loop.c."""
+    _fields_ = [(name, ctypes.c_void_p) for name in (
+        "plant", "controller", "plantGet", "controllerGet", "plantSet", "controllerSet", "plantStep",
+        "controllerStep", "plantOutputVr", "controllerInputVr", "plantInputVr", "plantVr", "controllerVr")] + \
+        [("plantN", ctypes.c_size_t), ("controllerN", ctypes.c_size_t),
+         ("plantBuffer", ctypes.c_void_p), ("controllerBuffer", ctypes.c_void_p)]
+
+
+def _native_loop(path: Path = NATIVE_LOOP):
+    """The compiled loop (build.py builds it), or None when it is not built."""
+    if not path.is_file():
+        return None
+    function = ctypes.CDLL(str(path)).cosimLoop
+    function.restype = ctypes.c_long
+    function.argtypes = [ctypes.POINTER(_LoopSpec), ctypes.c_double, ctypes.c_double, ctypes.c_long,
+                         ctypes.c_long, ctypes.c_long, ctypes.c_int, ctypes.POINTER(ctypes.c_double),
+                         ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_int)]
+    return function
 
 
 @dataclass
@@ -81,9 +104,41 @@ class Loop:
         p.call("fmi2GetReal", self.p_out_vr, 8, self.p_out)
         c.call("fmi2SetReal", self.c_in_vr, 8, self.p_out)
 
+    def spec(self) -> _LoopSpec:
+        p, c = self.plant, self.controller
+        address = lambda x: ctypes.cast(x, ctypes.c_void_p).value
+        self._spec = _LoopSpec(
+            p.component, c.component,
+            address(p.raw["fmi2GetReal"]), address(c.raw["fmi2GetReal"]),
+            address(p.raw["fmi2SetReal"]), address(c.raw["fmi2SetReal"]),
+            address(p.raw["fmi2DoStep"]), address(c.raw["fmi2DoStep"]),
+            address(self.p_out_vr), address(self.c_in_vr), address(self.p_u_vr),
+            address(self.p_vr), address(self.c_vr), len(self.plant_names), len(self.controller_names),
+            address(self.p_buf), address(self.c_buf))
+        return self._spec
+
+    def run_native(self, native, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
+                   progress: ProgressCallback | None) -> tuple[int, int, str, str]:
+        """The same calls as run(), made by the C loop; bit-identical results."""
+        assert record.flags.c_contiguous and record.dtype == np.float64
+        spec, status, who = self.spec(), ctypes.c_int(0), ctypes.c_int(0)
+        data = record.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        rows = 0
+        for begin in range(0, n + 1, CHUNK):
+            rows = native(ctypes.byref(spec), t0, h, n, begin, min(begin + CHUNK, n + 1), int(jacobi),
+                          data, ctypes.byref(status), ctypes.byref(who))
+            if status.value:
+                break
+            if progress is not None:
+                progress(min(begin + CHUNK, n), n)
+        names = {0: "", 1: "exchange", 2: self.plant.name, 3: self.controller.name}
+        function = "" if not status.value else "fmi2DoStep" if who.value > 1 else "an exchange"
+        return rows, status.value, names[who.value], function
+
     def run(self, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
             progress: ProgressCallback | None) -> tuple[int, int, str, str]:
-        """Rows 0..k of record filled; returns (rows, status, failing instance, function)."""
+        """The reference path in Python: rows 0..k of record filled; returns
+        (rows, status, failing instance, function)."""
         p, c = self.plant, self.controller
         pc, cc = p.component, c.component
         p_get, p_set, p_step = p.raw["fmi2GetReal"], p.raw["fmi2SetReal"], p.raw["fmi2DoStep"]
@@ -123,7 +178,11 @@ class Loop:
 class Simulator:
     """Both FMUs, extracted and instantiated once, reused for every run."""
 
-    def __init__(self, fmu_dir: Path | None = None):
+    def __init__(self, fmu_dir: Path | None = None, native: bool | None = None):
+        """native: step in C (True), in Python (False), or in C when build.py built the loop (None)."""
+        self.native = _native_loop() if native is not False else None
+        if native and self.native is None:
+            raise FileNotFoundError(f"{NATIVE_LOOP}: not found; build it with `python build.py`")
         self.fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
         self.plant = FMU(self.fmus["plant"], "plant")
         self.controller = FMU(self.fmus["controller"], "controller")
@@ -162,8 +221,11 @@ class Simulator:
         self.prepare(scenario)
         n = scenario.steps
         record = np.empty((n + 1, len(self.loop.columns)))
-        rows, status, who, function = self.loop.run(scenario.start_time, scenario.step, n,
-                                                    scenario.coupling == "jacobi", record, progress)
+        args = (scenario.start_time, scenario.step, n, scenario.coupling == "jacobi", record, progress)
+        if self.native is not None:
+            rows, status, who, function = self.loop.run_native(self.native, *args)
+        else:
+            rows, status, who, function = self.loop.run(*args)
         message = ""
         if status:
             source = self.plant if who == "plant" else self.controller if who == "controller" else None
