@@ -80,6 +80,14 @@ static void logMessage(const Logger *log, unsigned category, fmi2Status status, 
     va_end(args);
 }
 
+// Tested before the call: the traced functions are on the per-step path, where
+// building a variadic call that is then dropped costs more than the work.
+#define LOG_CALL(inst, ...)                                                   \
+    do {                                                                      \
+        if ((inst)->log.categories & LOG_CALLS)                               \
+            logMessage(&(inst)->log, LOG_CALLS, fmi2OK, __VA_ARGS__);         \
+    } while (0)
+
 void logError(const Logger *log, const char *fmt, ...) {
     va_list args;
     va_start(args, fmt);
@@ -241,7 +249,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->log = log;
     inst->log.instanceName = inst->name;
     resetInstance(inst);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
+    LOG_CALL(inst, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
                instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
     return inst;
 }
@@ -249,14 +257,14 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 void fmi2FreeInstance(fmi2Component c) {
     Instance *inst = (Instance *)c;
     if (!inst) return;
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2FreeInstance()");
+    LOG_CALL(inst, "fmi2FreeInstance()");
     inst->callbacks.freeMemory(inst);
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
     ENTER("fmi2SetupExperiment", Instantiated);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK,
+    LOG_CALL(inst,
                "fmi2SetupExperiment(toleranceDefined=%d, tolerance=%g, startTime=%.17g, stopTimeDefined=%d, stopTime=%.17g)",
                (int)toleranceDefined, tolerance, startTime, (int)stopTimeDefined, stopTime);
     if (!isfinite(startTime)) {
@@ -273,7 +281,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
     ENTER("fmi2EnterInitializationMode", Instantiated);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2EnterInitializationMode()");
+    LOG_CALL(inst, "fmi2EnterInitializationMode()");
     inst->s.machineState = InitializationMode;
     invalidateValues(inst);
     return fmi2OK;
@@ -281,7 +289,7 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     ENTER("fmi2ExitInitializationMode", InitializationMode);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2ExitInitializationMode()");
+    LOG_CALL(inst, "fmi2ExitInitializationMode()");
     // A rejected parameter leaves the instance in initialization mode, to be corrected.
     if (modelCheckParameters(&inst->s.data, &inst->log) != fmi2OK) return fmi2Error;
     modelInitialize(&inst->s.data);
@@ -293,14 +301,14 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
 
 fmi2Status fmi2Terminate(fmi2Component c) {
     ENTER("fmi2Terminate", StepComplete | StepFailed);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Terminate()");
+    LOG_CALL(inst, "fmi2Terminate()");
     inst->s.machineState = Terminated;
     return fmi2OK;
 }
 
 fmi2Status fmi2Reset(fmi2Component c) {
     ENTER("fmi2Reset", ANY_STATE);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2Reset()");
+    LOG_CALL(inst, "fmi2Reset()");
     resetInstance(inst);
     return fmi2OK;
 }
@@ -422,7 +430,7 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetReal", vr[i], TYPE_REAL);
-        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetReal(vr=%u, value=%.17g)", (unsigned)vr[i], value[i]);
+        LOG_CALL(inst, "fmi2SetReal(vr=%u, value=%.17g)", (unsigned)vr[i], value[i]);
         if (!info || !writable(inst, "fmi2SetReal", info) || !inRange(inst, "fmi2SetReal", info, value[i]))
             return fmi2Error;
         *(double *)address(inst, info) = value[i];
@@ -438,7 +446,7 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetInteger", vr[i], TYPE_INTEGER);
-        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetInteger(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
+        LOG_CALL(inst, "fmi2SetInteger(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
         if (!info || !writable(inst, "fmi2SetInteger", info) || !inRange(inst, "fmi2SetInteger", info, value[i]))
             return fmi2Error;
         *(fmi2Integer *)address(inst, info) = value[i];
@@ -454,7 +462,7 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     if (nvr > 0) invalidateValues(inst);
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetBoolean", vr[i], TYPE_BOOLEAN);
-        logMessage(&inst->log, LOG_CALLS, fmi2OK, "fmi2SetBoolean(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
+        LOG_CALL(inst, "fmi2SetBoolean(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
         if (!info || !writable(inst, "fmi2SetBoolean", info)) return fmi2Error;
         *(fmi2Boolean *)address(inst, info) = value[i] ? fmi2True : fmi2False;
     }
@@ -665,7 +673,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     fmi2Status status;
     double now;
     ENTER("fmi2DoStep", StepComplete);
-    logMessage(&inst->log, LOG_CALLS, fmi2OK,
+    LOG_CALL(inst,
                "fmi2DoStep(currentCommunicationPoint=%.17g, communicationStepSize=%.17g, noSetFMUStatePriorToCurrentPoint=%d)",
                currentCommunicationPoint, communicationStepSize, (int)noSetFMUStatePriorToCurrentPoint);
     now = inst->s.data.time;

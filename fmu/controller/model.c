@@ -23,21 +23,32 @@ static void reference(const ModelVariables *p, double t, double xd[N_DOF], doubl
             xdDot[i] = p->x_d_dot_in[i];
         } else {
             const double arg = p->ref_omega[i] * t + p->ref_phase[i];
-            xd[i] = p->ref_offset[i] + p->ref_rate[i] * t + p->ref_amp[i] * sin(arg);
-            xdDot[i] = p->ref_rate[i] + p->ref_amp[i] * p->ref_omega[i] * cos(arg);
+            xd[i] = p->ref_offset[i] + p->ref_rate[i] * t;
+            xdDot[i] = p->ref_rate[i];
+            // The trigonometry is most of a step's cost; the paper's z reference has none.
+            if (p->ref_amp[i] != 0) {
+                xd[i] += p->ref_amp[i] * sin(arg);
+                xdDot[i] += p->ref_amp[i] * p->ref_omega[i] * cos(arg);
+            }
         }
     }
 }
 
-// e2 = e1dot + alpha1 e1 from the held measurements and the reference at t (Eqs. (5)-(6)).
-static void filteredError(const ModelVariables *p, double t, double e1[N_DOF], double e2[N_DOF]) {
-    double xd[N_DOF], xdDot[N_DOF];
+// e1 = x - x_d and e2 = e1dot + alpha1 e1 from the held measurements (Eqs. (5)-(6)).
+static void errors(const ModelVariables *p, const double xd[N_DOF], const double xdDot[N_DOF],
+                   double e1[N_DOF], double e2[N_DOF]) {
     int i;
-    reference(p, t, xd, xdDot);
     for (i = 0; i < N_DOF; i++) {
         e1[i] = p->x[i] - xd[i];
         e2[i] = p->xdot[i] - xdDot[i] + p->alpha1[i] * e1[i];
     }
+}
+
+// The errors against the reference at t.
+static void filteredError(const ModelVariables *p, double t, double e1[N_DOF], double e2[N_DOF]) {
+    double xd[N_DOF], xdDot[N_DOF];
+    reference(p, t, xd, xdDot);
+    errors(p, xd, xdDot, e1, e2);
 }
 
 static double sgn(double a) { return (a > 0) - (a < 0); }
@@ -87,7 +98,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     double go[N_DOF];
     int i;
     reference(p, md->time, p->x_d, p->x_d_dot);
-    filteredError(p, md->time, p->e1, p->e2);
+    errors(p, p->x_d, p->x_d_dot, p->e1, p->e2);
     if (!(fabs(phi) < PI / 2 && fabs(theta) < PI / 2)) {
         logError(log, "Input %s = %g rad violates Assumption 1 (|phi|, |theta| < pi/2): g_o(x) is singular there.",
                  fabs(phi) < PI / 2 ? "x[3] (theta)" : "x[2] (phi)", fabs(phi) < PI / 2 ? theta : phi);
