@@ -23,6 +23,19 @@ def _run(args: argparse.Namespace) -> int:
     return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
 
 
+def _verify(args: argparse.Namespace) -> int:
+    from .run import load_scenario
+    from .verify import table, verify_scenario, write_json
+    path = Path(args.scenario)
+    scenario = load_scenario(path, args.set)
+    verification = verify_scenario(scenario)
+    out = Path(args.out) if args.out else Path("results") / path.stem
+    write_json(verification, out / "verify.json")
+    print(table(verification))
+    print(f"wrote verify.json to {out}/")
+    return EXIT_OK if verification.report.holds else EXIT_FAILED
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m cosim",
@@ -41,6 +54,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-plots", action="store_true", help="skip errors.png and inputs.png")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(handler=_run)
+    verify = sub.add_parser("verify", help="check Theorem 1's conditions (11), (19), Assumptions 1-4 for a scenario",
+                            description="Derive epsilon, zeta_Nd, zeta_Nddot and the bound (19) on beta with CasADi "
+                                        "for one scenario, simulate it for Assumptions 1 and 3, print a table and "
+                                        "write verify.json. Exit 0 when every condition holds, 1 when one fails, "
+                                        "2 on bad input.")
+    verify.add_argument("scenario", help="scenario file, e.g. scenarios/smooth-disturbance.toml")
+    verify.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario name>)")
+    verify.add_argument("--set", metavar="NAME=VALUE", action="append", default=[], help="as for run")
+    verify.set_defaults(handler=_verify)
     return parser
 
 
