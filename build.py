@@ -7,7 +7,8 @@ units, ModelStructure), derives the GUID from the file's content, generates
 the C variable table and start values (model_vars.h/.c), compiles the shared
 FMI layer (fmu/common) with the model (fmu/plant or fmu/controller), checks
 that only fmi2 functions are exported, and packs build/fmus/<Model>.fmu with
-its binary, its sources and its documentation.
+its binary, its sources and its documentation. It also compiles cosim's
+stepping loop in C (build/lib/libcosimloop.so).
 
     python build.py              # build/fmus/*.fmu
     python build.py --sanitize   # build/fmus-sanitize/*.fmu, with ASan and UBSan
@@ -413,6 +414,17 @@ def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
     return fmu
 
 
+def build_native_loop(target: Path) -> Path:
+    """cosim's stepping loop in C (cosim/native/cosim_loop.c), which cosim.master drives."""
+    source = ROOT / "cosim" / "native" / "cosim_loop.c"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    command = ["cc", *CFLAGS, "-o", str(target), str(source)]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise BuildError(f"compiling {source.name} failed:\n{result.stderr}")
+    return target
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sanitize", action="store_true",
@@ -425,6 +437,9 @@ def main(argv: list[str] | None = None) -> int:
         for model in MODELS:
             fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, args.sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
+        if not args.sanitize:
+            loop = build_native_loop(ROOT / "build" / "lib" / "libcosimloop.so")
+            print(f"built {loop.relative_to(ROOT)}")
     except BuildError as error:
         print(f"build.py: error: {error}", file=sys.stderr)
         return 1

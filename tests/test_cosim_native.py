@@ -1,0 +1,38 @@
+"""The C stepping loop and the Python reference loop make the same calls: bit-identical runs."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cosim.master import Simulator
+
+from cosim_support import ensure_fmus, scenario
+
+CASES = [
+    ("paper", ("simulation.stop_time=5.0",)),
+    ("paper-noise-free", ("simulation.stop_time=5.0", 'simulation.coupling="jacobi"')),
+    ("smooth-disturbance", ("simulation.stop_time=5.0", "simulation.step=5e-4")),
+    ("paper-noise-free", ("controller.k1=[1,30000,3,3]",)),          # ends in Discard
+]
+
+
+@pytest.fixture(scope="module")
+def sims():
+    ensure_fmus()
+    with Simulator(native=True) as native, Simulator(native=False) as python:
+        yield native, python
+
+
+@pytest.mark.parametrize("name,overrides", CASES, ids=[f"{n}{'+' if o else ''}{len(o)}" for n, o in CASES])
+def test_native_and_python_loops_are_bit_identical(sims, name, overrides):
+    native, python = sims
+    a, b = native.run(scenario(name, *overrides)), python.run(scenario(name, *overrides))
+    assert a.columns == b.columns
+    assert a.status == b.status and a.message == b.message and a.end_time == b.end_time
+    assert a.data.shape == b.data.shape and np.array_equal(a.data, b.data)
+
+
+def test_default_simulator_uses_the_native_loop():
+    ensure_fmus()
+    with Simulator() as sim:
+        assert sim.native is not None
