@@ -24,7 +24,7 @@ from typing import Callable
 
 import numpy as np
 
-from .fmu import DISCARD, FMU, REPO_ROOT, STATUS_NAMES, FMUError, fmu_path
+from .fmu import FMU, REPO_ROOT, STATUS_NAMES, FMUError, fmu_path
 from .scenario import FMU_SECTIONS, Scenario, ScenarioError
 
 ProgressCallback = Callable[[int, int], None]
@@ -238,9 +238,3 @@ class Simulator:
         return RunResult(scenario, self.loop.columns, data, "OK" if not status else STATUS_NAMES[status],
                          message, end_time)
 
-
-def is_failure(result: RunResult) -> bool:
-    return result.status != "OK"
-
-
-__all__ = ["Simulator", "RunResult", "Loop", "is_failure", "DISCARD"]

@@ -1,7 +1,6 @@
 """One scenario, end to end: load, simulate, measure, write, plot (the library API the CLI calls)."""
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -11,7 +10,8 @@ from . import metrics as metrics_
 from .master import RunResult, Simulator
 from .plots import plot_errors, plot_inputs
 from .results import write_metrics, write_trajectory
-from .scenario import Scenario, load
+from .fmu import fmu_path
+from .scenario import FMU_SECTIONS, Scenario, load
 
 
 @dataclass
@@ -22,8 +22,7 @@ class RunOutput:
 
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
-    from .fmu import fmu_path
-    from .scenario import FMU_SECTIONS
+    """A checked scenario; its parameter names are checked against the built FMUs' interfaces."""
     return load(path, {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}, overrides)
 
 
@@ -61,9 +60,3 @@ def run_scenario(path: str | Path, out_dir: Path | None = None, overrides: list[
     if out_dir is not None:
         write_outputs(result, m, out_dir, plots)
     return RunOutput(result, m, out_dir)
-
-
-def timed(fn, *args, **kwargs):
-    start = time.perf_counter()
-    value = fn(*args, **kwargs)
-    return value, time.perf_counter() - start
