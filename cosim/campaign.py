@@ -1,0 +1,201 @@
+"""Robustness campaigns on dask.distributed: many runs of one scenario, a table, plots, nothing lost.
+
+The library API the CLI's `campaign` command calls:
+
+    campaign = load_campaign("scenarios/campaigns/robustness-b.toml")
+    result = run_campaign(campaign, workers=2)        # or scheduler="tcp://127.0.0.1:8786"
+    print(summary(campaign, result.table))
+
+By default a LocalCluster of `workers` processes with one thread each
+(the Simulator is one pair of FMU instances, used by one thread at a time)
+listening on 127.0.0.1 only, without a dashboard. Every run is a task
+submitted with retries; a worker that dies takes no run with it, since the
+scheduler hands its tasks to another worker. Rows go to runs.csv as they
+arrive; a task that fails even after its retries is reported as lost, is
+not written, and `resume=True` runs it again later.
+"""
+from __future__ import annotations
+
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import pandas as pd
+from tqdm import tqdm
+
+from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
+from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
+from .campaign_tasks import Task, columns, execute
+from .fmu import DEFAULT_FMU_DIR
+from .scenario import ScenarioError, apply_overrides, parse
+
+RowCallback = Callable[[dict[str, Any]], None]
+
+
+@dataclass
+class CampaignResult:
+    campaign: Campaign
+    table: pd.DataFrame             # every run of the campaign in runs.csv, in grid order
+    out_dir: Path
+    executed: int = 0               # runs done by this call
+    skipped: int = 0                # runs found in the output already (resume)
+    lost: list[str] = field(default_factory=list)   # run ids whose task failed after its retries
+    interrupted: bool = False
+    elapsed: float = 0.0            # s from the first submission to the last row
+    startup: float = 0.0            # s to start (or reach) the cluster
+
+    @property
+    def complete(self) -> bool:
+        return len(self.table) == len(self.campaign.runs)
+
+    @property
+    def errors(self) -> int:
+        return int((self.table["status"] == "Error").sum())
+
+    @property
+    def ok(self) -> bool:
+        """Every run is in the table and none was refused or faulted (a Discard is a finding, not a fault)."""
+        return self.complete and not self.errors
+
+    def note(self) -> str:
+        """What this call did, and what to do when the table is not complete."""
+        text = f"{self.executed} runs done, {self.skipped} found in {self.out_dir / 'runs.csv'}"
+        if self.interrupted:
+            text += "; interrupted"
+        if self.lost:
+            text += f"; {len(self.lost)} lost (their workers died more than the retries allow)"
+        if not self.complete:
+            text += f"; {len(self.campaign.runs) - len(self.table)} missing: run again with --resume"
+        return text
+
+
+def validate(campaign: Campaign, fmu_dir: Path | None = None) -> None:
+    """Check every grid value, each distribution's ends and each [set] value against the scenario
+    parser and the FMUs' own initialisation, before any run: a fault names the campaign file and key."""
+    from .master import Simulator
+    base_data = _base_data(campaign)
+    first = campaign.runs[0].values if campaign.runs else {}
+    with Simulator(fmu_dir) as sim:
+        for where, key, value in probe_values(campaign):
+            values = dict(campaign.fixed) | first | {key: value}
+            overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
+            source = str(campaign.base)
+            try:
+                sim.prepare(parse(apply_overrides(base_data, overrides), source, sim.fmus))
+            except ScenarioError as error:
+                said = str(error).removeprefix(f"{source}: ").removeprefix("--set ")
+                raise CampaignError(f"{campaign.source}: {where} \"{key}\" = {toml_value(value)}: {said}") from None
+
+
+def _base_data(campaign: Campaign) -> dict[str, Any]:
+    try:
+        return tomllib.loads(campaign.base.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as error:
+        raise CampaignError(f"{campaign.source}: base: {campaign.base}: not valid TOML: {error}") from None
+
+
+def tasks(campaign: Campaign, fmu_dir: Path | None = None) -> list[Task]:
+    data = _base_data(campaign)
+    where = str((fmu_dir or DEFAULT_FMU_DIR).resolve())
+    return [Task(r.index, r.run_id, r.values, r.overrides, data, str(campaign.base), where) for r in campaign.runs]
+
+
+def _connect(workers: int, scheduler: str | None):
+    """A Client on a new loopback-only LocalCluster, or on the given scheduler."""
+    from dask.distributed import Client, LocalCluster
+    if scheduler:
+        try:
+            client = Client(scheduler, timeout="10s")
+            client.wait_for_workers(1, timeout=60)
+        except (OSError, TimeoutError) as error:
+            raise CampaignError(f"--scheduler {scheduler}: no cluster with a worker there ({error})") from None
+        return client, None
+    if workers < 1:
+        raise CampaignError(f"--workers {workers}: needs at least 1")
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                           scheduler_port=0, dashboard_address=None, silence_logs=40)
+    return Client(cluster), cluster
+
+
+def prepare_output(campaign: Campaign, out_dir: Path, resume: bool, overwrite: bool) -> set[str]:
+    """The run ids already done (resume), after refusing to mix with an output it was not told to reuse."""
+    csv_path = out_dir / "runs.csv"
+    if csv_path.exists() and not (resume or overwrite):
+        raise CampaignError(f"{csv_path}: exists; pass --resume to complete it or --overwrite to start again")
+    if overwrite and not resume:
+        for name in ("runs.csv", "runs.parquet"):
+            (out_dir / name).unlink(missing_ok=True)
+        return set()
+    return set(read_rows(csv_path, columns(campaign.parameters))["run_id"].astype(str))
+
+
+def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int = 2, scheduler: str | None = None,
+                 resume: bool = False, overwrite: bool = False, progress: bool = True, plots: bool = True,
+                 fmu_dir: Path | None = None, retries: int = 2, on_row: RowCallback | None = None,
+                 check: bool = True) -> CampaignResult:
+    """Run every run not yet in out_dir/runs.csv; write runs.csv, runs.parquet, plots and summary.txt.
+
+    on_row is called with each row as it is written (progress reporting, tests); a KeyboardInterrupt
+    there or from Ctrl-C stops the campaign and keeps what finished."""
+    out_dir = Path(out_dir) if out_dir else Path("results") / "campaigns" / campaign.name
+    if check:
+        validate(campaign, fmu_dir)
+    done = prepare_output(campaign, out_dir, resume, overwrite)
+    pending = [t for t in tasks(campaign, fmu_dir) if t.run_id not in done]
+    result = CampaignResult(campaign, pd.DataFrame(), out_dir, skipped=len(campaign.runs) - len(pending))
+    writer = RowWriter(out_dir / "runs.csv", columns(campaign.parameters))
+    try:
+        if pending:
+            _execute(pending, workers, scheduler, retries, writer, result, progress, on_row)
+    finally:
+        writer.close()
+    result.table = final_table(campaign, out_dir / "runs.csv")
+    write_final(result.table, out_dir)
+    (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
+    if plots and len(result.table):
+        from .campaign_plots import plot_campaign
+        plot_campaign(campaign, result.table, out_dir)
+    return result
+
+
+def _execute(pending: list[Task], workers: int, scheduler: str | None, retries: int, writer: RowWriter,
+             result: CampaignResult, progress: bool, on_row: RowCallback | None) -> None:
+    from dask.distributed import as_completed
+    start = time.perf_counter()
+    client, cluster = _connect(workers, scheduler)
+    result.startup = time.perf_counter() - start
+    futures = []
+    try:
+        start = time.perf_counter()
+        futures = [client.submit(execute, t, key=f"run-{t.run_id}", retries=retries, pure=False) for t in pending]
+        ids = {f.key: t.run_id for f, t in zip(futures, pending)}
+        total = result.skipped + len(pending)
+        with tqdm(total=total, initial=result.skipped, unit="run", disable=not progress,
+                  desc=result.campaign.name) as bar:
+            for future in as_completed(futures):
+                try:
+                    row = future.result()
+                except Exception:   # noqa: BLE001 - a task lost after its retries (not a run's outcome)
+                    result.lost.append(ids[future.key])
+                    continue
+                finally:
+                    bar.update(1)
+                writer.write(row)
+                result.executed += 1
+                if on_row is not None:
+                    on_row(row)
+        result.elapsed = time.perf_counter() - start
+    except KeyboardInterrupt:
+        result.interrupted = True
+        result.elapsed = time.perf_counter() - start
+    finally:
+        if futures:
+            client.cancel(futures)
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+__all__ = ["Campaign", "CampaignError", "CampaignResult", "load_campaign", "run_campaign", "validate", "summary"]

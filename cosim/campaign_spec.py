@@ -1,0 +1,314 @@
+"""Campaign files (TOML): one base scenario and the values to vary, expanded into runs.
+
+A campaign is a list of runs, each a list of ``--set`` overrides on the same
+base scenario, so a run of a campaign is exactly what ``cosim run BASE --set
+...`` would do. The file says::
+
+    name = "robustness-b"
+    base = "../paper.toml"            # relative to this file
+    [set]                             # the same for every run
+    "simulation.stop_time" = 40.0
+    [grid]                            # every combination, last key fastest
+    "plant.b[2]" = { linspace = [0.1, 1.0, 10] }
+    "plant.b[3]" = [0.1, 0.5, 1.0]
+    "plant.seed" = { integers = [1, 10] }     # 1, 2, ..., 10
+    [random]                          # seeded samples, crossed with the grid
+    seed = 7
+    samples = 100
+    [random.parameters]
+    "plant.seed" = { integers = [0, 2147483647] }
+    "plant.sigma_d[1]" = { uniform = [0.5, 1.5] }   # also normal = [mean, sd], choice = [...]
+
+Sample i of a random section depends only on (seed, i), so growing
+``samples`` keeps the runs already done (and --resume finds them). Each run's
+id is a hash of its overrides: the same file expands to the same ids on every
+machine. Every fault is a CampaignError (a ScenarioError: the CLI exits 2)
+that names the campaign file and the key.
+"""
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .scenario import ScenarioError
+
+CAMPAIGN_KEYS = {"name", "description", "base", "set", "grid", "random"}
+RANDOM_KEYS = {"seed", "samples", "parameters"}
+SECTIONS = ("plant", "controller", "simulation", "metrics")
+GRID_SPECS = {"linspace", "integers", "values"}
+RANDOM_SPECS = {"uniform", "normal", "integers", "choice"}
+
+
+class CampaignError(ScenarioError):
+    """A campaign that cannot run; the message names the file and the key."""
+
+
+@dataclass(frozen=True)
+class Run:
+    index: int                       # position in grid order: the table's order
+    run_id: str                      # hash of the overrides
+    values: dict[str, Any]           # varying key -> value
+    overrides: tuple[str, ...]       # [set], then the varying values, as --set texts
+
+
+@dataclass(frozen=True)
+class RandomParameter:
+    key: str
+    kind: str                        # uniform, normal, integers, choice
+    args: tuple[Any, ...]
+
+
+@dataclass
+class Campaign:
+    name: str
+    description: str
+    source: Path                     # the campaign file
+    base: Path                       # the base scenario file
+    fixed: dict[str, Any]            # [set] plus command-line overrides
+    grid: dict[str, list[Any]]       # key -> values, file order
+    random_seed: int | None
+    samples: int
+    random: list[RandomParameter] = field(default_factory=list)
+    runs: list[Run] = field(default_factory=list)
+
+    @property
+    def parameters(self) -> list[str]:
+        """The varying keys: the table's parameter columns."""
+        return list(self.grid) + [p.key for p in self.random]
+
+
+def _fail(source: Path | str, key: str, message: str) -> None:
+    raise CampaignError(f"{source}: {key}: {message}")
+
+
+def toml_value(value: Any) -> str:
+    """A value as TOML text, read back by scenario.parse_override to the same value (floats by repr)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, list):
+        return "[" + ", ".join(toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {value!r} as TOML")
+
+
+def run_id(overrides: tuple[str, ...]) -> str:
+    """12 hex digits of SHA-256 over the overrides: stable across machines and Python versions."""
+    return hashlib.sha256("\n".join(overrides).encode("utf-8")).hexdigest()[:12]
+
+
+def _flatten_keys(table: dict[str, Any], specs: set[str], prefix: str = "") -> dict[str, Any]:
+    """Quoted keys ("plant.seed") and dotted ones (plant.seed = ...) alike -> {"plant.seed": spec}."""
+    out: dict[str, Any] = {}
+    for key, value in table.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict) and value and not set(value) & specs:
+            out.update(_flatten_keys(value, specs, f"{name}."))
+        else:
+            out[name] = value
+    return out
+
+
+def _check_key(source: Path, where: str, key: str) -> None:
+    section, _, name = key.partition(".")
+    if section not in SECTIONS or not name:
+        _fail(source, f"{where} {json.dumps(key)}", f"name a scenario value as SECTION.NAME with SECTION one of "
+                                                   f"{', '.join(SECTIONS)}, e.g. \"plant.b[2]\"")
+
+
+def _is_value(x: Any) -> bool:
+    return isinstance(x, (bool, int, float, str)) or (isinstance(x, list) and all(_is_value(v) for v in x))
+
+
+def _number(source: Path, where: str, x: Any, integer: bool = False) -> float | int:
+    if isinstance(x, bool) or not isinstance(x, int if integer else (int, float)) or \
+            (isinstance(x, float) and not math.isfinite(x)):
+        _fail(source, where, f"must be {'an integer' if integer else 'a finite number'}, not {x!r}")
+    return x
+
+
+def _tidy(x: float) -> float:
+    """linspace's 0.30000000000000004 -> 0.3: the values a person would type (12 significant digits)."""
+    return float(f"{x:.12g}")
+
+
+def _grid_values(source: Path, key: str, spec: Any) -> list[Any]:
+    where = f"[grid] {json.dumps(key)}"
+    if isinstance(spec, list):
+        values = spec
+    elif isinstance(spec, dict) and len(spec) == 1 and set(spec) <= GRID_SPECS:
+        kind, args = next(iter(spec.items()))
+        if kind == "values":
+            values = args
+        elif kind == "linspace":
+            if not isinstance(args, list) or len(args) != 3:
+                _fail(source, where, f"linspace = [start, stop, count], not {args!r}")
+            start, stop = (_number(source, where, a) for a in args[:2])
+            count = _number(source, where, args[2], integer=True)
+            if count < 1:
+                _fail(source, where, f"linspace needs a count >= 1, not {count}")
+            values = [_tidy(float(x)) for x in np.linspace(start, stop, count)]
+        else:
+            if not isinstance(args, list) or len(args) != 2:
+                _fail(source, where, f"integers = [first, last], not {args!r}")
+            first, last = (_number(source, where, a, integer=True) for a in args)
+            values = list(range(first, last + 1))
+    else:
+        _fail(source, where, f"must be a list of values or one of {{ linspace = [start, stop, count] }}, "
+                             f"{{ integers = [first, last] }}, {{ values = [...] }}, not {spec!r}")
+    if not isinstance(values, list) or not values or not all(_is_value(v) for v in values):
+        _fail(source, where, f"needs a non-empty list of numbers, booleans or arrays, not {values!r}")
+    repeated = [v for i, v in enumerate(values) if v in values[:i]]
+    if repeated:
+        _fail(source, where, f"value {repeated[0]!r} appears twice")
+    return values
+
+
+def _random_parameter(source: Path, key: str, spec: Any) -> RandomParameter:
+    where = f"[random.parameters] {json.dumps(key)}"
+    if not (isinstance(spec, dict) and len(spec) == 1 and set(spec) <= RANDOM_SPECS):
+        _fail(source, where, f"must be one of {{ uniform = [low, high] }}, {{ normal = [mean, sd] }}, "
+                             f"{{ integers = [low, high] }} (both included), {{ choice = [...] }}, not {spec!r}")
+    kind, args = next(iter(spec.items()))
+    if kind == "choice":
+        if not isinstance(args, list) or not args or not all(_is_value(v) for v in args):
+            _fail(source, where, f"choice needs a non-empty list of values, not {args!r}")
+        return RandomParameter(key, kind, tuple(args))
+    if not isinstance(args, list) or len(args) != 2:
+        _fail(source, where, f"{kind} = [two numbers], not {args!r}")
+    a, b = (_number(source, where, x, integer=kind == "integers") for x in args)
+    if kind == "normal" and b < 0:
+        _fail(source, where, f"normal's standard deviation must be >= 0, not {b}")
+    if kind in ("uniform", "integers") and b < a:
+        _fail(source, where, f"{kind} needs low <= high, not [{a}, {b}]")
+    return RandomParameter(key, kind, (a, b))
+
+
+def _draw(rng: np.random.Generator, p: RandomParameter) -> Any:
+    a = p.args
+    if p.kind == "uniform":
+        return float(rng.uniform(a[0], a[1]))
+    if p.kind == "normal":
+        return float(rng.normal(a[0], a[1]))
+    if p.kind == "integers":
+        return int(rng.integers(a[0], a[1], endpoint=True))
+    return a[int(rng.integers(len(a)))]
+
+
+def sample(seed: int, i: int, parameters: list[RandomParameter]) -> dict[str, Any]:
+    """Sample i alone, from its own generator: independent of how many samples there are."""
+    rng = np.random.default_rng([seed, i])
+    return {p.key: _draw(rng, p) for p in parameters}
+
+
+def expand(c: Campaign) -> list[Run]:
+    """Every run in grid order (grid keys in file order, the last fastest; samples innermost)."""
+    points = list(itertools.product(*c.grid.values())) if c.grid else [()]
+    draws = [sample(c.random_seed, i, c.random) for i in range(c.samples)] if c.random else [{}]
+    fixed = tuple(f"{k}={toml_value(v)}" for k, v in c.fixed.items())
+    runs, seen = [], {}
+    for point in points:
+        for draw in draws:
+            values = dict(zip(c.grid, point)) | draw
+            overrides = fixed + tuple(f"{k}={toml_value(v)}" for k, v in values.items())
+            rid = run_id(overrides)
+            if rid in seen:
+                _fail(c.source, "[random]", f"runs {seen[rid]} and {len(runs)} have the same values {values}; "
+                                            f"change the seed or the ranges")
+            seen[rid] = len(runs)
+            runs.append(Run(len(runs), rid, values, overrides))
+    return runs
+
+
+def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | None = None) -> Campaign:
+    """A Campaign from the TOML's tables; overrides (--set texts) join [set] and win over it."""
+    from .scenario import parse_override
+    for key in data:
+        if key not in CAMPAIGN_KEYS:
+            _fail(source, key, f"unknown key; allowed: {', '.join(sorted(CAMPAIGN_KEYS))}")
+    name = data.get("name", source.stem)
+    if not isinstance(name, str) or not name.replace("-", "").replace("_", "").replace(".", "").isalnum():
+        _fail(source, "name", f"must be a word (letters, digits, . _ -), not {name!r}")
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        _fail(source, "description", "must be a string")
+    if not isinstance(data.get("base"), str):
+        _fail(source, "base", "the base scenario file is required, e.g. base = \"../paper.toml\" "
+                              "(relative to the campaign file)")
+    base = (source.parent / data["base"]).resolve()
+    if not base.is_file():
+        _fail(source, "base", f"{data['base']!r}: no such scenario file ({base})")
+    for table in ("set", "grid", "random"):
+        if not isinstance(data.get(table, {}), dict):
+            _fail(source, f"[{table}]", "must be a table")
+    fixed = _flatten_keys(data.get("set", {}), set())
+    for key, value in fixed.items():
+        _check_key(source, "[set]", key)
+        if not _is_value(value):
+            _fail(source, f"[set] {json.dumps(key)}", f"must be a number, boolean or array, not {value!r}")
+    for text in overrides or []:
+        key, value = parse_override(text)
+        _check_key(source, "--set", key)
+        fixed[key] = value
+    grid = {}
+    for key, spec in _flatten_keys(data.get("grid", {}), GRID_SPECS).items():
+        _check_key(source, "[grid]", key)
+        grid[key] = _grid_values(source, key, spec)
+    rnd = data.get("random", {})
+    for key in rnd:
+        if key not in RANDOM_KEYS:
+            _fail(source, f"[random] {key}", f"unknown key; allowed: {', '.join(sorted(RANDOM_KEYS))}")
+    parameters = []
+    seed, samples = None, 0
+    if rnd:
+        seed = _number(source, "[random] seed", rnd.get("seed"), integer=True)
+        samples = _number(source, "[random] samples", rnd.get("samples"), integer=True)
+        if samples < 1:
+            _fail(source, "[random] samples", f"must be >= 1, not {samples}")
+        table = rnd.get("parameters")
+        if not isinstance(table, dict) or not table:
+            _fail(source, "[random.parameters]", "name at least one value to draw, e.g. "
+                                                 "\"plant.seed\" = { integers = [0, 2147483647] }")
+        for key, spec in _flatten_keys(table, RANDOM_SPECS).items():
+            _check_key(source, "[random.parameters]", key)
+            if key in grid:
+                _fail(source, f"[random.parameters] {json.dumps(key)}", "is already a [grid] key")
+            parameters.append(_random_parameter(source, key, spec))
+    for key in list(grid) + [p.key for p in parameters]:
+        fixed.pop(key, None)   # a varying key wins over [set]
+    campaign = Campaign(name, description, source, base, fixed, grid, seed, samples, parameters)
+    campaign.runs = expand(campaign)
+    return campaign
+
+
+def load_campaign(path: str | Path, overrides: list[str] | None = None) -> Campaign:
+    """Read and expand a campaign file (values are checked against the FMUs by campaign.validate)."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CampaignError(f"{path}: no such campaign file") from None
+    except tomllib.TOMLDecodeError as error:
+        raise CampaignError(f"{path}: not valid TOML: {error}") from None
+    return parse_campaign(data, path, overrides)
+
+
+def probe_values(c: Campaign) -> list[tuple[str, str, Any]]:
+    """(where, key, value) to check before anything runs: every grid value, the ends of each
+    distribution, and each [set] value; one parse each instead of one per run."""
+    probes: list[tuple[str, str, Any]] = [("[set]", k, v) for k, v in c.fixed.items()]
+    probes += [("[grid]", k, v) for k, values in c.grid.items() for v in values]
+    for p in c.random:
+        ends = p.args if p.kind != "normal" else (p.args[0],)
+        probes += [("[random.parameters]", p.key, v) for v in ends]
+    return probes

@@ -1,0 +1,155 @@
+"""A campaign's table on disk: runs.csv grows one line per finished run, runs.parquet at the end.
+
+The CSV is appended and flushed run by run, so an interrupted campaign (Ctrl-C,
+a lost client, a machine going down) keeps every run that finished, and
+--resume reads the ids back. Each line is written by one write() call; a line
+cut short by a kill is dropped on resume. Floats are written by repr and read
+back with pandas' round_trip parser: the numbers come back bit for bit.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from .campaign_spec import Campaign, CampaignError
+from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
+from .metrics import CHANNELS
+
+
+def _line(values: list[Any]) -> str:
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerow(
+        ["" if v is None or (isinstance(v, float) and math.isnan(v)) else v for v in values])
+    return buffer.getvalue()
+
+
+class RowWriter:
+    """Appends rows to runs.csv as they arrive; writes the header into a new file."""
+
+    def __init__(self, path: Path, header: list[str]):
+        self.path, self.header = path, header
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fresh = not path.exists() or path.stat().st_size == 0
+        self.file = path.open("a", encoding="utf-8", newline="")
+        if fresh:
+            self.file.write(_line(header))
+            self.file.flush()
+
+    def write(self, row: dict[str, Any]) -> None:
+        self.file.write(_line([row.get(k) for k in self.header]))
+        self.file.flush()
+
+    def close(self) -> None:
+        self.file.close()
+
+
+def drop_partial_line(path: Path) -> None:
+    """Cut a last line that a kill left without its newline."""
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        with path.open("r+b") as f:
+            f.truncate(data.rfind(b"\n") + 1)
+
+
+def read_rows(path: Path, header: list[str]) -> pd.DataFrame:
+    """The rows written so far; an output of another campaign (other columns) is refused."""
+    if not path.exists() or path.stat().st_size == 0:
+        return pd.DataFrame(columns=header)
+    drop_partial_line(path)
+    with path.open(encoding="utf-8") as f:
+        found = next(csv.reader(f), [])
+    if found != header:
+        raise CampaignError(f"{path}: its columns are not this campaign's ({len(found)} vs {len(header)}); "
+                            f"choose another --out or pass --overwrite")
+    text = {c: str for c in ("run_id", "status", "message", "worker")}
+    table = pd.read_csv(path, float_precision="round_trip", dtype=text)
+    table["message"] = table["message"].fillna("")
+    return table
+
+
+def final_table(campaign: Campaign, path: Path) -> pd.DataFrame:
+    """This campaign's runs found in runs.csv, each once, in grid order."""
+    table = read_rows(path, columns(campaign.parameters))
+    wanted = {r.run_id for r in campaign.runs}
+    table = table[table["run_id"].astype(str).isin(wanted)].drop_duplicates("run_id", keep="first")
+    order = {r.run_id: r.index for r in campaign.runs}
+    table = table.assign(index=table["run_id"].map(order)).sort_values("index", kind="stable")
+    table["message"] = table["message"].fillna("").astype(str)
+    return table.reset_index(drop=True)
+
+
+def write_final(table: pd.DataFrame, out_dir: Path) -> None:
+    """runs.csv rewritten in grid order (atomically) and runs.parquet beside it."""
+    csv_path = out_dir / "runs.csv"
+    tmp = csv_path.with_suffix(".csv.tmp")
+    with tmp.open("w", encoding="utf-8", newline="") as f:
+        f.write(_line(list(table.columns)))
+        for values in table.itertuples(index=False):
+            f.write(_line(list(values)))
+    os.replace(tmp, csv_path)
+    table.to_parquet(out_dir / "runs.parquet", engine="pyarrow", index=False)
+
+
+def comparable(table: pd.DataFrame) -> pd.DataFrame:
+    """The table without what changes from one execution to the next (wall time, worker)."""
+    return table.drop(columns=[c for c in VOLATILE_COLUMNS if c in table.columns])
+
+
+def holds(table: pd.DataFrame) -> pd.Series:
+    """A run holds when it ended OK and every channel settled into its band."""
+    settled = table[[f"{c}.settling_time_band" for c in CHANNELS]].notna().all(axis=1)
+    return (table["status"] == "OK") & settled
+
+
+def _fmt(x: float) -> str:
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.4g}"
+
+
+def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
+    """Counts by outcome, per-channel statistics over the OK runs, and the first failures."""
+    n = len(campaign.runs)
+    counts = table["status"].value_counts()
+    ok = table[table["status"] == "OK"]
+    held = int(holds(table).sum())
+    lines = [f"campaign {campaign.name}: {len(table)} of {n} runs in the table"
+             + (f" ({n - len(table)} missing: --resume completes it)" if len(table) < n else ""),
+             "outcome: " + ", ".join(f"{counts.get(s, 0)} {s}" for s in ("OK", "Discard", "Error"))
+             + f"; {held} hold (OK and every channel settles into its band)"]
+    rows = [("settling band (s) median", "settling_time_band", "median"),
+            ("settling band (s) max", "settling_time_band", "max"),
+            ("never settles (runs)", "settling_time_band", "never"),
+            ("RMS |e| after, median", "rms_error_after", "median"),
+            ("RMS |e| after, max", "rms_error_after", "max"),
+            ("max |e| after, max", "max_error_after", "max"),
+            ("peak |u| (N), max", "peak_input", "max"),
+            ("t above limit (s), max", "time_above_limit", "max")]
+    header = ["over the OK runs", *(f"{c} ({u})" for c, u in zip(CHANNELS, ("m", "deg", "deg", "deg")))]
+    body = []
+    for label, metric, how in rows:
+        cells = []
+        for c in CHANNELS:
+            s = ok[f"{c}.{metric}"]
+            cells.append(str(int(s.isna().sum())) if how == "never" else _fmt(getattr(s, how)()) if len(s) else "-")
+        body.append([label, *cells])
+    widths = [max(len(r[k]) for r in [header, *body]) for k in range(len(header))]
+    fmt = lambda r: "  ".join(x.ljust(w) if k == 0 else x.rjust(w) for k, (x, w) in enumerate(zip(r, widths)))
+    lines += [fmt(header), *(fmt(r) for r in body)]
+    failed = table[table["status"] != "OK"]
+    if len(failed):
+        lines.append(f"failed runs ({len(failed)}; first 10):")
+        for _, r in failed.head(10).iterrows():
+            values = ", ".join(f"{k}={r[k]}" for k in campaign.parameters)
+            for text in (f"  {r['run_id']}: {r['status']} at t = {_fmt(r['end_time'])} s: {r['message']}",
+                         f"      {values}"):
+                lines.append(text if len(text) <= width else text[:width - 3] + "...")
+    return "\n".join(lines)
+
+
+__all__ = ["RowWriter", "read_rows", "final_table", "write_final", "comparable", "holds", "summary",
+           "METRIC_COLUMNS"]

@@ -1,0 +1,96 @@
+"""What a Dask worker does for one campaign run: a plain dict row, never an exception.
+
+Each worker process (each thread, if a worker was started with several)
+builds one Simulator on its first run and reuses it, through fmi2Reset, for
+every later one: extracting and instantiating the FMUs costs more than a
+short run. The row holds the run's values, every metric of every channel,
+its status and the FMU's message, so a Discard or a refused scenario is a
+row like any other and the campaign goes on.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import socket
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .master import Simulator
+from .metrics import CHANNELS, ChannelMetrics, compute
+from .scenario import apply_overrides, parse
+
+# ChannelMetrics' numbers, in their order; channel and unit are the column's name.
+METRIC_FIELDS = tuple(f.name for f in dataclasses.fields(ChannelMetrics) if f.name not in ("channel", "unit"))
+METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS)
+VOLATILE_COLUMNS = ("wall_time", "worker")      # differ from one execution to the next
+
+_SIMULATORS: dict[tuple[str, int], Simulator] = {}
+
+
+@dataclass(frozen=True)
+class Task:
+    index: int
+    run_id: str
+    values: dict[str, Any]
+    overrides: tuple[str, ...]
+    base_data: dict[str, Any]        # the base scenario's TOML tables (no file read on the worker)
+    base_source: str                 # named in the scenario's error messages
+    fmu_dir: str | None
+
+
+def columns(parameters: list[str]) -> list[str]:
+    """The table's columns: order, parameters, outcome, metrics, then what varies per execution."""
+    return ["index", "run_id", *parameters, "status", "message", "end_time", *METRIC_COLUMNS, *VOLATILE_COLUMNS]
+
+
+def simulator(fmu_dir: str | None) -> Simulator:
+    """This process's (and thread's) Simulator for these FMUs, built on first use."""
+    key = (fmu_dir or "", threading.get_ident())
+    sim = _SIMULATORS.get(key)
+    if sim is None:
+        sim = _SIMULATORS[key] = Simulator(Path(fmu_dir) if fmu_dir else None)
+    return sim
+
+
+def forget_simulator(fmu_dir: str | None) -> None:
+    """Drop a Simulator whose run raised, so the next run starts from fresh instances."""
+    sim = _SIMULATORS.pop((fmu_dir or "", threading.get_ident()), None)
+    if sim is not None:
+        try:
+            sim.close()
+        except Exception:   # noqa: BLE001 - it is being thrown away
+            pass
+
+
+def cell(value: Any) -> Any:
+    """A parameter value as a table cell: arrays as JSON text, numbers as they are."""
+    return json.dumps(value) if isinstance(value, list) else value
+
+
+def execute(task: Task) -> dict[str, Any]:
+    """Run one campaign run on this process's Simulator; every outcome is a row."""
+    start = time.perf_counter()
+    row: dict[str, Any] = {"index": task.index, "run_id": task.run_id,
+                           **{k: cell(v) for k, v in task.values.items()}}
+    metrics = dict.fromkeys(METRIC_COLUMNS, math.nan)
+    try:
+        sim = simulator(task.fmu_dir)
+        scenario = parse(apply_overrides(task.base_data, list(task.overrides)), task.base_source, sim.fmus)
+        m = compute(sim.run(scenario))
+        row.update(status=m.status, message=m.message, end_time=m.end_time)
+        for ch in m.channels:
+            for name in METRIC_FIELDS:
+                value = getattr(ch, name)
+                metrics[f"{ch.channel}.{name}"] = math.nan if value is None else float(value)
+    except Exception as error:  # noqa: BLE001 - a refused scenario or a fault is this run's row
+        forget_simulator(task.fmu_dir)
+        row.update(status="Error", message=str(error) or type(error).__name__, end_time=math.nan)
+    row.update(metrics)
+    row["wall_time"] = time.perf_counter() - start
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return row
