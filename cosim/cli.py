@@ -36,6 +36,18 @@ def _verify(args: argparse.Namespace) -> int:
     return EXIT_OK if verification.report.holds else EXIT_FAILED
 
 
+def _campaign(args: argparse.Namespace) -> int:
+    from .campaign import load_campaign, run_campaign, summary
+    campaign = load_campaign(args.campaign, args.set)
+    result = run_campaign(campaign, Path(args.out) if args.out else None, workers=args.workers,
+                          scheduler=args.scheduler, resume=args.resume, overwrite=args.overwrite,
+                          progress=not args.quiet, plots=not args.no_plots)
+    print(summary(campaign, result.table))
+    print(f"{result.note()}; wrote runs.csv, runs.parquet, summary.txt"
+          f"{'' if args.no_plots else ' and plots'} to {result.out_dir}/")
+    return EXIT_OK if result.ok else EXIT_FAILED
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m cosim",
@@ -63,6 +75,26 @@ def build_parser() -> argparse.ArgumentParser:
     verify.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario name>)")
     verify.add_argument("--set", metavar="NAME=VALUE", action="append", default=[], help="as for run")
     verify.set_defaults(handler=_verify)
+    campaign = sub.add_parser("campaign", help="many runs of one scenario on Dask: runs.csv/.parquet, maps, summary",
+                              description="Expand a campaign file (grids and seeded samples over scenario values) "
+                                          "and run it on a local Dask cluster or an existing one; write one row per "
+                                          "run to runs.csv (as they finish) and runs.parquet, heatmaps, an outcome "
+                                          "map or histograms, and print a summary. Exit 0 when every run is in the "
+                                          "table (a Discard is a result), 1 when runs are missing or ended in "
+                                          "Error, 2 on bad input.")
+    campaign.add_argument("campaign", help="campaign file, e.g. scenarios/campaigns/robustness-b.toml")
+    campaign.add_argument("--out", metavar="DIR", help="output folder (default results/campaigns/<name>)")
+    campaign.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
+                          help="override one value in every run, e.g. simulation.stop_time=10 (repeatable)")
+    campaign.add_argument("--workers", type=int, default=2, metavar="N",
+                          help="worker processes of the local cluster, on 127.0.0.1 (default 2)")
+    campaign.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                          help="use this running Dask scheduler instead of a local cluster")
+    campaign.add_argument("--resume", action="store_true", help="skip the runs already in the output's runs.csv")
+    campaign.add_argument("--overwrite", action="store_true", help="start again, discarding the output's runs")
+    campaign.add_argument("--no-plots", action="store_true", help="skip the plots")
+    campaign.add_argument("--quiet", action="store_true", help="no progress bar")
+    campaign.set_defaults(handler=_campaign)
     return parser
 
 
