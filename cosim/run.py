@@ -23,6 +23,9 @@ class RunOutput:
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
     """A checked scenario; its parameter names are checked against the built FMUs' interfaces."""
+    if Path(path).suffix == ".ssp":   # an SSP 1.0 package (cosim.ssp)
+        from . import ssp
+        return ssp.load(path, overrides, fmu_dir)
     return load(path, {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}, overrides)
 
 
