@@ -1,22 +1,50 @@
 // QuadrotorPlant: xddot = f(x, xdot) + g_o(x) Delta_g u + d(t), SPEC section 1
 // (Ton and MacKunis, CDC 2012, Eqs. (1), (3), (4), (10)).
+// Beyond the paper (SPEC section 4), each off by default: rotor-level
+// actuators (actuator = 1, see rotors.h: "+" mixer, saturation to [0, F_max],
+// first-order lag tau_m as extra RK4 states, effectiveness eta, failure at
+// t_fail), step and 1-cos gusts added to d, and held Gaussian sensor noise on
+// the outputs from its own seed and stream. In rotor mode the delivered
+// thrusts map back to u_act, which takes u's place in Eq. (1): b still
+// multiplies it (set b = 1 for the rotors alone).
 #include <math.h>
 #include <stdio.h>
 
 #include "model_api.h"
 #include "noise.h"
 #include "rk4.h"
+#include "rotors.h"
 
 #define PI 3.14159265358979323846
 #define NOISE_STREAM_DISTURBANCE 0u
+#define NOISE_STREAM_SENSOR 1u
 
 static const char *const CHANNEL[N_DOF] = { "z", "phi", "theta", "psi" };
 
 // What the right-hand side needs beyond the state over one internal step.
+// Everything that jumps (noise, step gusts, the failure, the saturated
+// commands) is taken at the step's start: no step straddles a jump.
 typedef struct {
     const ModelVariables *p;
-    double noise[N_DOF];    // the held Gaussian sample of this step
+    double noise[N_DOF];        // the held Gaussian sample of this step
+    double stepGust[N_DOF];     // the step gusts active over this step
+    double eta[N_ROTORS];       // effectiveness over this step (after a failure)
+    double Fsat[N_ROTORS];      // the saturated rotor commands (u is held)
 } StepContext;
+
+static int rotorMode(const ModelVariables *p) { return p->actuator == 1; }
+
+static int lagOn(const ModelVariables *p) { return rotorMode(p) && p->tau_m > 0; }
+
+// Times closer than this to an event count as on it, so that a step that
+// lands on an event up to rounding starts the new regime.
+static double eventSlack(const ModelVariables *p) { return 1e-9 * p->h_int; }
+
+static int reached(const ModelVariables *p, double t, double event) { return t >= event - eventSlack(p); }
+
+static double yawArm(const ModelVariables *p) { return p->yaw_uses_l ? p->l : 1.0; }
+
+static double saturate(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
 
 static int noiseOn(const ModelVariables *p) {
     int i;
@@ -49,30 +77,106 @@ static double sinusoids(const ModelVariables *p, int i, double t) {
     return sum;
 }
 
+// A step gust is on over [start, start + duration), taken at the step's start t.
+static double stepGust(const ModelVariables *p, int i, double t) {
+    const double start = p->gust_step_start[i];
+    if (p->gust_step_amp[i] == 0 || !(p->gust_step_duration[i] > 0)) return 0.0;
+    return reached(p, t, start) && !reached(p, t, start + p->gust_step_duration[i]) ? p->gust_step_amp[i] : 0.0;
+}
+
+// The 1-cos gust is continuous in value: only its kinks at start and end are events.
+static double cosGust(const ModelVariables *p, int i, double t) {
+    const double start = p->gust_cos_start[i], duration = p->gust_cos_duration[i];
+    if (p->gust_cos_amp[i] == 0 || !(duration > 0) || t <= start || t >= start + duration) return 0.0;
+    return 0.5 * p->gust_cos_amp[i] * (1.0 - cos(2.0 * PI * (t - start) / duration));
+}
+
+static int gustOn(const ModelVariables *p, int i) {
+    return (p->gust_step_amp[i] != 0 && p->gust_step_duration[i] > 0) ||
+           (p->gust_cos_amp[i] != 0 && p->gust_cos_duration[i] > 0);
+}
+
 static void disturbance(const StepContext *ctx, double t, double d[N_DOF]) {
     int i;
-    for (i = 0; i < N_DOF; i++) d[i] = ctx->noise[i] + sinusoids(ctx->p, i, t);
+    for (i = 0; i < N_DOF; i++) {
+        d[i] = ctx->noise[i] + sinusoids(ctx->p, i, t);
+        // Only when on: the paper's d stays bit for bit what it was.
+        if (gustOn(ctx->p, i)) d[i] += ctx->stepGust[i] + cosGust(ctx->p, i, t);
+    }
+}
+
+// Effectiveness of each rotor from time t on (within one step).
+static void effectiveness(const ModelVariables *p, double t, double eta[N_ROTORS]) {
+    int i;
+    for (i = 0; i < N_ROTORS; i++) eta[i] = p->eta[i];
+    if (p->fail_rotor >= 1 && p->fail_rotor <= N_ROTORS && reached(p, t, p->t_fail)) eta[p->fail_rotor - 1] = p->fail_eta;
+}
+
+// The mixer's commands for the held u, and their saturation to [0, F_max].
+static void rotorCommands(const ModelVariables *p, double Fcmd[N_ROTORS], double Fsat[N_ROTORS]) {
+    int i;
+    rotorMix(p->c_yaw / yawArm(p), p->u, Fcmd);
+    for (i = 0; i < N_ROTORS; i++) Fsat[i] = saturate(Fcmd[i], 0.0, p->F_max);
+}
+
+// Delivered thrusts: the lag states (or, without lag, the saturated commands) times eta.
+static void delivered(const StepContext *ctx, const double X[N_STATES], double F[N_ROTORS]) {
+    const int lag = lagOn(ctx->p);
+    int i;
+    for (i = 0; i < N_ROTORS; i++) F[i] = ctx->eta[i] * (lag ? X[N_MOTION + i] : ctx->Fsat[i]);
+}
+
+// The generalized input that enters Eq. (1): u itself, or the rotors' thrusts mapped back.
+static void actuatorInput(const StepContext *ctx, const double X[N_STATES], double ua[N_DOF]) {
+    double F[N_ROTORS];
+    int i;
+    if (!rotorMode(ctx->p)) {
+        for (i = 0; i < N_DOF; i++) ua[i] = ctx->p->u[i];
+        return;
+    }
+    delivered(ctx, X, F);
+    rotorUnmix(ctx->p->c_yaw / yawArm(ctx->p), F, ua);
+}
+
+// Everything held over a step that starts at t.
+static void stepContext(const ModelVariables *p, double t, StepContext *ctx) {
+    double Fcmd[N_ROTORS];
+    int i;
+    ctx->p = p;
+    heldNoise(p, t, ctx->noise);
+    for (i = 0; i < N_DOF; i++) ctx->stepGust[i] = stepGust(p, i, t);
+    effectiveness(p, t, ctx->eta);
+    if (rotorMode(p)) rotorCommands(p, Fcmd, ctx->Fsat);
+    else for (i = 0; i < N_ROTORS; i++) ctx->Fsat[i] = 0.0;
 }
 
 // Accelerations of Eq. (1) at state X with the inputs u held.
-static void accelerations(const ModelVariables *p, const double X[N_STATES], const double d[N_DOF], double a[N_DOF]) {
+// Accelerations of Eq. (1) at state X with the generalized inputs ua.
+static void accelerations(const ModelVariables *p, const double X[N_STATES], const double ua[N_DOF],
+                          const double d[N_DOF], double a[N_DOF]) {
     const double phi = X[1], theta = X[2];
     const double phidot = X[5], thetadot = X[6], psidot = X[7];
-    const double yawArm = p->yaw_uses_l ? p->l : 1.0;
-    a[0] = -p->g_grav + cos(theta) * cos(phi) / p->m * p->b[0] * p->u[0] + d[0];
-    a[1] = thetadot * psidot * (p->Jy - p->Jz) / p->Jx + p->l / p->Jx * p->b[1] * p->u[1] + d[1];
-    a[2] = phidot * psidot * (p->Jz - p->Jx) / p->Jy + p->l / p->Jy * p->b[2] * p->u[2] + d[2];
-    a[3] = thetadot * phidot * (p->Jx - p->Jy) / p->Jz + yawArm / p->Jz * p->b[3] * p->u[3] + d[3];
+    a[0] = -p->g_grav + cos(theta) * cos(phi) / p->m * p->b[0] * ua[0] + d[0];
+    a[1] = thetadot * psidot * (p->Jy - p->Jz) / p->Jx + p->l / p->Jx * p->b[1] * ua[1] + d[1];
+    a[2] = phidot * psidot * (p->Jz - p->Jx) / p->Jy + p->l / p->Jy * p->b[2] * ua[2] + d[2];
+    a[3] = thetadot * phidot * (p->Jx - p->Jy) / p->Jz + yawArm(p) / p->Jz * p->b[3] * ua[3] + d[3];
 }
 
 static void derivatives(const void *context, double t, const double *X, double *dX) {
     const StepContext *ctx = (const StepContext *)context;
-    double d[N_DOF];
+    double d[N_DOF], ua[N_DOF];
     int i;
     disturbance(ctx, t, d);
+    actuatorInput(ctx, X, ua);
     for (i = 0; i < N_DOF; i++) dX[i] = X[N_DOF + i];
-    accelerations(ctx->p, X, d, dX + N_DOF);
+    accelerations(ctx->p, X, ua, d, dX + N_DOF);
+    // Only called with the lag states when tau_m > 0 (see stateCount).
+    if (lagOn(ctx->p)) {
+        for (i = 0; i < N_ROTORS; i++) dX[N_MOTION + i] = (ctx->Fsat[i] - X[N_MOTION + i]) / ctx->p->tau_m;
+    }
 }
+
+static int stateCount(const ModelVariables *p) { return lagOn(p) ? N_STATES : N_MOTION; }
 
 static int positive(const Logger *log, const char *name, double value, const char *unit) {
     if (value > 0) return 1;
@@ -84,6 +188,44 @@ static int nonNegative(const Logger *log, const char *name, double value, const 
     if (value >= 0) return 1;
     logError(log, "Parameter %s = %g %s is not allowed: it must be >= 0.", name, value, unit);
     return 0;
+}
+
+static int inUnitRange(const Logger *log, const char *name, double value) {
+    if (value >= 0 && value <= 1) return 1;
+    logError(log, "Parameter %s = %g is not allowed: it must be in [0, 1].", name, value);
+    return 0;
+}
+
+// The parameters of the rotors, the gusts and the sensor noise (SPEC section 4).
+static int checkBeyondPaper(const ModelVariables *p, const Logger *log) {
+    char name[48];
+    int ok = 1, i;
+    ok &= positive(log, "F_max", p->F_max, "N");
+    ok &= positive(log, "c_yaw", p->c_yaw, "m");
+    ok &= nonNegative(log, "tau_m", p->tau_m, "s");
+    ok &= positive(log, "T_n", p->T_n, "s");
+    ok &= inUnitRange(log, "fail_eta", p->fail_eta);
+    if (p->actuator < 0 || p->actuator > 1) {
+        logError(log, "Parameter actuator = %d is not allowed: it must be 0 (ideal) or 1 (rotors).", (int)p->actuator);
+        ok = 0;
+    }
+    if (p->fail_rotor < 0 || p->fail_rotor > N_ROTORS) {
+        logError(log, "Parameter fail_rotor = %d is not allowed: it must be in 0..4 (0 = no failure).", (int)p->fail_rotor);
+        ok = 0;
+    }
+    for (i = 0; i < N_DOF; i++) {
+        snprintf(name, sizeof name, "eta[%d]", i + 1);
+        ok &= inUnitRange(log, name, p->eta[i]);
+        snprintf(name, sizeof name, "gust_step_duration[%d]", i + 1);
+        ok &= nonNegative(log, name, p->gust_step_duration[i], "s");
+        snprintf(name, sizeof name, "gust_cos_duration[%d]", i + 1);
+        ok &= nonNegative(log, name, p->gust_cos_duration[i], "s");
+        snprintf(name, sizeof name, "sigma_x[%d]", i + 1);
+        ok &= nonNegative(log, name, p->sigma_x[i], i == 0 ? "m" : "rad");
+        snprintf(name, sizeof name, "sigma_xdot[%d]", i + 1);
+        ok &= nonNegative(log, name, p->sigma_xdot[i], i == 0 ? "m/s" : "rad/s");
+    }
+    return ok;
 }
 
 fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
@@ -114,30 +256,55 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
             ok = 0;
         }
     }
+    ok &= checkBeyondPaper(p, log);
     return ok ? fmi2OK : fmi2Error;
 }
 
+// The motor lags start in equilibrium with the inputs u at initialisation.
 void modelInitialize(ModelData *md) {
+    double Fcmd[N_ROTORS];
     int i;
     for (i = 0; i < N_DOF; i++) {
         md->state.X[i] = md->var.x0[i];
         md->state.X[N_DOF + i] = md->var.xdot0[i];
+    }
+    rotorCommands(&md->var, Fcmd, md->state.X + N_MOTION);
+}
+
+// Gaussian sensor noise of output channel `channel` (0..3 x, 4..7 xdot), held for T_n.
+static double sensorNoise(const ModelVariables *p, double sigma, int channel, double t) {
+    const int64_t k = (int64_t)floor(t / p->T_n + 1e-9);
+    if (!(sigma > 0)) return 0.0;
+    return sigma * gaussianSample((uint64_t)(int64_t)p->seed_n, NOISE_STREAM_SENSOR, (uint32_t)channel, (uint64_t)k);
+}
+
+// Outputs: the true state plus the sensor noise (exactly the state when it is off).
+static void measure(ModelVariables *p, const double X[N_STATES], double t) {
+    int i;
+    for (i = 0; i < N_DOF; i++) {
+        p->x_true[i] = X[i];
+        p->xdot_true[i] = X[N_DOF + i];
+        p->x[i] = p->sigma_x[i] > 0 ? X[i] + sensorNoise(p, p->sigma_x[i], i, t) : X[i];
+        p->xdot[i] = p->sigma_xdot[i] > 0 ? X[N_DOF + i] + sensorNoise(p, p->sigma_xdot[i], N_DOF + i, t) : X[N_DOF + i];
     }
 }
 
 fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     ModelVariables *p = &md->var;
     StepContext ctx;
+    double Fsat[N_ROTORS];
     int i;
     (void)log;
-    ctx.p = p;
-    heldNoise(p, md->time, ctx.noise);
+    stepContext(p, md->time, &ctx);
     disturbance(&ctx, md->time, p->d);
-    accelerations(p, md->state.X, p->d, p->xddot);
-    for (i = 0; i < N_DOF; i++) {
-        p->x[i] = md->state.X[i];
-        p->xdot[i] = md->state.X[N_DOF + i];
+    actuatorInput(&ctx, md->state.X, p->u_act);
+    accelerations(p, md->state.X, p->u_act, p->d, p->xddot);
+    for (i = 0; i < N_ROTORS; i++) p->F_cmd[i] = p->F_rotor[i] = 0.0;
+    if (rotorMode(p)) {
+        rotorCommands(p, p->F_cmd, Fsat);
+        delivered(&ctx, md->state.X, p->F_rotor);
     }
+    measure(p, md->state.X, md->time);
     return fmi2OK;
 }
 
@@ -145,10 +312,9 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     StepContext ctx;
     double X[N_STATES];
     int i;
-    ctx.p = &md->var;
-    heldNoise(&md->var, md->time, ctx.noise);
+    stepContext(&md->var, md->time, &ctx);
     for (i = 0; i < N_STATES; i++) X[i] = md->state.X[i];
-    rk4Step(derivatives, &ctx, md->time, h, X, N_STATES);
+    rk4Step(derivatives, &ctx, md->time, h, X, stateCount(&md->var));
     // SPEC Assumption 1: past |phi| or |theta| = pi/2 the model is not the paper's any more.
     for (i = 1; i <= 2; i++) {
         if (!(fabs(X[i]) < PI / 2)) {
@@ -164,7 +330,31 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
 
 double modelInternalStep(const ModelData *md) { return md->var.h_int; }
 
+// The earlier of next and event, if event is still ahead of t.
+static double earlier(const ModelVariables *p, double t, double event, double next) {
+    return event > t + eventSlack(p) && event < next ? event : next;
+}
+
+// Starts and ends of the gusts that are on.
+static double nextGustEvent(const ModelVariables *p, double t, double next) {
+    int i;
+    for (i = 0; i < N_DOF; i++) {
+        if (p->gust_step_amp[i] != 0 && p->gust_step_duration[i] > 0) {
+            next = earlier(p, t, p->gust_step_start[i], next);
+            next = earlier(p, t, p->gust_step_start[i] + p->gust_step_duration[i], next);
+        }
+        if (p->gust_cos_amp[i] != 0 && p->gust_cos_duration[i] > 0) {
+            next = earlier(p, t, p->gust_cos_start[i], next);
+            next = earlier(p, t, p->gust_cos_start[i] + p->gust_cos_duration[i], next);
+        }
+    }
+    return next;
+}
+
 double modelNextEventTime(const ModelData *md) {
-    if (!noiseOn(&md->var)) return INFINITY;
-    return (double)(noiseIndex(&md->var, md->time) + 1) * md->var.T_d;
+    const ModelVariables *p = &md->var;
+    const double t = md->time;
+    double next = noiseOn(p) ? (double)(noiseIndex(p, t) + 1) * p->T_d : INFINITY;
+    if (rotorMode(p) && p->fail_rotor > 0) next = earlier(p, t, p->t_fail, next);
+    return nextGustEvent(p, t, next);
 }

@@ -1,12 +1,15 @@
-// QuadrotorPlant's internal state: x and xdot, integrated by RK4.
+// QuadrotorPlant's internal state: x and xdot, and in rotor mode the four
+// lagged rotor thrusts, integrated by RK4.
 #ifndef PLANT_MODEL_H
 #define PLANT_MODEL_H
 
 #define N_DOF 4
-#define N_STATES (2 * N_DOF)
+#define N_MOTION (2 * N_DOF)
+#define N_STATES (N_MOTION + 4)
 
 typedef struct {
-    double X[N_STATES];     // [z, phi, theta, psi, zdot, phidot, thetadot, psidot]
+    // [z, phi, theta, psi, zdot, phidot, thetadot, psidot, F1..F4 (lagged, saturated, N)]
+    double X[N_STATES];
 } ModelState;
 
 #endif
