@@ -519,6 +519,81 @@
         description="v = g_o(x) u of the yaw psi channel (rad/s2), the integral form of Eq. (16)">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="limit_u" valueReference="88" causality="parameter" variability="fixed" initial="exact"
+        description="Clamp the output u to [u_min, u_max] per channel (true), or leave it as the paper's law gives it (false, the paper has no limits)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="u_min[1]" valueReference="89" causality="parameter" variability="fixed" initial="exact"
+        description="Lower limit of u1, the altitude z input (N), when limit_u; the default is what four 38 N rotors give">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="u_min[2]" valueReference="90" causality="parameter" variability="fixed" initial="exact"
+        description="Lower limit of u2, the roll phi input (N), when limit_u; the default is what four 38 N rotors give">
+      <Real unit="N" start="-38.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="u_min[3]" valueReference="91" causality="parameter" variability="fixed" initial="exact"
+        description="Lower limit of u3, the pitch theta input (N), when limit_u; the default is what four 38 N rotors give">
+      <Real unit="N" start="-38.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="u_min[4]" valueReference="92" causality="parameter" variability="fixed" initial="exact"
+        description="Lower limit of u4, the yaw psi input (N), when limit_u; the default is what four 38 N rotors give">
+      <Real unit="N" start="-38.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="u_max[1]" valueReference="93" causality="parameter" variability="fixed" initial="exact"
+        description="Upper limit of u1, the altitude z input (N), when limit_u; must be &gt;= u_min; the default is what four 38 N rotors give">
+      <Real unit="N" start="152.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="u_max[2]" valueReference="94" causality="parameter" variability="fixed" initial="exact"
+        description="Upper limit of u2, the roll phi input (N), when limit_u; must be &gt;= u_min; the default is what four 38 N rotors give">
+      <Real unit="N" start="38.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="u_max[3]" valueReference="95" causality="parameter" variability="fixed" initial="exact"
+        description="Upper limit of u3, the pitch theta input (N), when limit_u; must be &gt;= u_min; the default is what four 38 N rotors give">
+      <Real unit="N" start="38.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="u_max[4]" valueReference="96" causality="parameter" variability="fixed" initial="exact"
+        description="Upper limit of u4, the yaw psi input (N), when limit_u; must be &gt;= u_min; the default is what four 38 N rotors give">
+      <Real unit="N" start="38.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="anti_windup" valueReference="97" causality="parameter" variability="fixed" initial="exact"
+        description="Anti-windup of the integral term I while u is clamped (limit_u): 0 = none (I runs on); 1 = conditional integration: channel i's I stops while u_i is at a limit and its integrand pushes v further out; 2 = back-calculation in the v domain: dI/dt = (k1+1) alpha2 e2 + beta sgn(e2) + k_aw (v - g_o u), which bleeds I until v is back at the limit; allowed 0..2">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="k_aw" valueReference="98" causality="parameter" variability="fixed" initial="exact"
+        description="Back-calculation gain (1/s) of anti_windup = 2; k_aw h_int must stay below 2 for the Euler step; must be &gt;= 0">
+      <Real unit="1/s" min="0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="u_unsat[1]" valueReference="99" causality="local" variability="continuous" initial="calculated"
+        description="Input u1 of the altitude z channel before the clamp (N): g_o(x)^-1 v; equal to u unless limit_u clamps it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="u_unsat[2]" valueReference="100" causality="local" variability="continuous" initial="calculated"
+        description="Input u2 of the roll phi channel before the clamp (N): g_o(x)^-1 v; equal to u unless limit_u clamps it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="u_unsat[3]" valueReference="101" causality="local" variability="continuous" initial="calculated"
+        description="Input u3 of the pitch theta channel before the clamp (N): g_o(x)^-1 v; equal to u unless limit_u clamps it">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="u_unsat[4]" valueReference="102" causality="local" variability="continuous" initial="calculated"
+        description="Input u4 of the yaw psi channel before the clamp (N): g_o(x)^-1 v; equal to u unless limit_u clamps it">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

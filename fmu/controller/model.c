@@ -8,6 +8,15 @@
 // That is exactly what a sampled controller with a zero-order hold computes,
 // it is exact for the sgn term while e2 keeps its sign over the step, and it
 // converges to the continuous law at first order in h.
+//
+// Beyond the paper (off by default): limit_u clamps u to [u_min, u_max] per
+// channel, and anti_windup keeps the integral I from running on while a
+// channel is clamped, in the v domain (v = g_o u, I enters v with a minus):
+//   1, conditional integration: channel i's I is frozen over a step that
+//      starts with u_i above u_max and an integrand q_i < 0 (which would raise
+//      v further), or below u_min and q_i > 0;
+//   2, back-calculation: I += h (q + k_aw (v - g_o u_clamped)), which bleeds
+//      the excess of v over its clamped value at rate k_aw.
 #include <math.h>
 #include <stdio.h>
 
@@ -59,10 +68,33 @@ static int positive(const Logger *log, const char *name, double value, const cha
     return 0;
 }
 
+// The input limits and the anti-windup (beyond the paper).
+static int checkLimits(const ModelVariables *p, const Logger *log) {
+    int ok = 1, i;
+    if (p->anti_windup < 0 || p->anti_windup > 2) {
+        logError(log, "Parameter anti_windup = %d is not allowed: it must be in 0..2 "
+                 "(0 none, 1 conditional integration, 2 back-calculation).", (int)p->anti_windup);
+        ok = 0;
+    }
+    if (!(p->k_aw >= 0)) {
+        logError(log, "Parameter k_aw = %g 1/s is not allowed: it must be >= 0.", p->k_aw);
+        ok = 0;
+    }
+    for (i = 0; i < N_DOF; i++) {
+        if (!(p->u_min[i] <= p->u_max[i])) {
+            logError(log, "Parameters u_min[%d] = %g N and u_max[%d] = %g N are not allowed: u_min must be <= u_max.",
+                     i + 1, p->u_min[i], i + 1, p->u_max[i]);
+            ok = 0;
+        }
+    }
+    return ok;
+}
+
 fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     const ModelVariables *p = &md->var;
     char name[48];    // room for any two ints: -Wformat-truncation at -O1 counts them
     int ok = 1, i;
+    ok &= checkLimits(p, log);
     ok &= positive(log, "m", p->m, "kg");
     ok &= positive(log, "l", p->l, "m");
     ok &= positive(log, "Jx", p->Jx, "kg m2");
@@ -91,10 +123,29 @@ void modelInitialize(ModelData *md) {
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
 }
 
+// The diagonal of the nominal g_o(x) of Eq. (4) at the measured attitude.
+static void nominalGain(const ModelVariables *p, double go[N_DOF]) {
+    const double phi = p->x[1], theta = p->x[2];
+    go[0] = cos(theta) * cos(phi) / p->m;
+    go[1] = p->l / p->Jx;
+    go[2] = p->l / p->Jy;
+    go[3] = (p->yaw_uses_l ? p->l : 1.0) / p->Jz;
+}
+
+// v of the integral form for channel i with filtered error e2.
+static double lawV(const ModelData *md, int i, double e2) {
+    const ModelVariables *p = &md->var;
+    return p->v0[i] - (p->k1[i] + 1.0) * (e2 - md->state.e2_0[i]) - md->state.I[i];
+}
+
+static double clampInput(const ModelVariables *p, int i, double u) {
+    if (!p->limit_u) return u;
+    return u < p->u_min[i] ? p->u_min[i] : u > p->u_max[i] ? p->u_max[i] : u;
+}
+
 fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     ModelVariables *p = &md->var;
     const double phi = p->x[1], theta = p->x[2];
-    const double yawArm = p->yaw_uses_l ? p->l : 1.0;
     double go[N_DOF];
     int i;
     reference(p, md->time, p->x_d, p->x_d_dot);
@@ -104,26 +155,39 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
                  fabs(phi) < PI / 2 ? "x[3] (theta)" : "x[2] (phi)", fabs(phi) < PI / 2 ? theta : phi);
         return fmi2Error;
     }
-    go[0] = cos(theta) * cos(phi) / p->m;
-    go[1] = p->l / p->Jx;
-    go[2] = p->l / p->Jy;
-    go[3] = yawArm / p->Jz;
+    nominalGain(p, go);
     for (i = 0; i < N_DOF; i++) {
-        p->v[i] = p->v0[i] - (p->k1[i] + 1.0) * (p->e2[i] - md->state.e2_0[i]) - md->state.I[i];
-        p->u[i] = p->v[i] / go[i];
+        p->v[i] = lawV(md, i, p->e2[i]);
+        p->u_unsat[i] = p->v[i] / go[i];
+        p->u[i] = clampInput(p, i, p->u_unsat[i]);
     }
     return fmi2OK;
 }
 
+// The integrand q plus the anti-windup's correction for channel i, with v at the step's start.
+static double integrand(const ModelData *md, int i, double e2, const double go[N_DOF]) {
+    const ModelVariables *p = &md->var;
+    const double q = (p->k1[i] + 1.0) * p->alpha2[i] * e2 + p->beta[i] * sgn(e2);
+    double v, u;
+    if (!p->limit_u || p->anti_windup == 0) return q;
+    v = lawV(md, i, e2);
+    u = v / go[i];
+    if (p->anti_windup == 1) {
+        const int pushesOut = (u > p->u_max[i] && q < 0) || (u < p->u_min[i] && q > 0);
+        return pushesOut ? 0.0 : q;
+    }
+    return q + p->k_aw * (v - go[i] * clampInput(p, i, u));
+}
+
 fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     const ModelVariables *p = &md->var;
-    double e1[N_DOF], e2[N_DOF];
+    double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
     (void)log;
     filteredError(p, md->time, e1, e2);
-    for (i = 0; i < N_DOF; i++) {
-        md->state.I[i] += h * ((p->k1[i] + 1.0) * p->alpha2[i] * e2[i] + p->beta[i] * sgn(e2[i]));
-    }
+    // The paper's law needs no g_o here: its cosines are a step's cost.
+    if (p->limit_u) nominalGain(p, go);
+    for (i = 0; i < N_DOF; i++) md->state.I[i] += h * integrand(md, i, e2[i], go);
     return fmi2OK;
 }
 
