@@ -1,0 +1,90 @@
+"""Static checks and source FMUs with tools we did not write: VDMCheck2 (INTO-CPS, through
+Maven and java) reports no error for the three FMUs and does report a broken one; `fmpy compile`
+rebuilds each FMU's binary from its sources/ and the rebuilt FMU gives a bit-identical run."""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+import vdmcheck  # noqa: E402
+
+from cosim.container import build_paper_closed_loop  # noqa: E402
+from cosim.master import Simulator  # noqa: E402
+from cosim.scenario import load  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+PAPER = ROOT / "scenarios" / "paper.toml"
+MODELS = ["QuadrotorPlant", "RiseController"]
+
+
+@pytest.fixture(scope="session")
+def three_fmus(fmu_paths, tmp_path_factory) -> dict[str, Path]:
+    folder = next(iter(fmu_paths.values())).parent
+    out = tmp_path_factory.mktemp("closed")
+    return {**{m: folder / f"{m}.fmu" for m in MODELS},
+            "ClosedLoop": build_paper_closed_loop(folder, PAPER, out / "ClosedLoop.fmu")}
+
+
+@pytest.fixture(scope="session")
+def vdm_home() -> Path:
+    if shutil.which("java") is None or shutil.which("mvn") is None:
+        pytest.skip("VDMCheck2 needs java and mvn (Java 17, Maven 3.8)")
+    return vdmcheck.setup()
+
+
+@pytest.mark.parametrize("model", MODELS + ["ClosedLoop"])
+def test_vdmcheck_finds_no_error(vdm_home, three_fmus, model):
+    ok, output = vdmcheck.check(three_fmus[model], vdm_home)
+    assert "Checking modelDescription.xml" in output, output
+    assert ok, output
+
+
+def test_vdmcheck_reports_a_broken_model_description(vdm_home, three_fmus, tmp_path):
+    """The verdict is read from what it prints; a missing ModelStructure/Outputs entry is an error."""
+    bad = tmp_path / "Broken.fmu"
+    with zipfile.ZipFile(three_fmus["ClosedLoop"]) as src, zipfile.ZipFile(bad, "w") as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            if info.filename == "modelDescription.xml":
+                data = re.sub(rb"<Outputs>.*?</Outputs>", b"", data, flags=re.S)
+            dst.writestr(info, data)
+    ok, output = vdmcheck.check(bad, vdm_home)
+    assert not ok and "No errors found." not in output, output
+
+
+def run_paper(fmu_dir: Path, stop: float = 10.0) -> np.ndarray:
+    fmus = {"plant": fmu_dir / "QuadrotorPlant.fmu", "controller": fmu_dir / "RiseController.fmu"}
+    scenario = load(PAPER, fmus, [f"simulation.stop_time={stop}"])
+    with Simulator(fmu_dir, native=False) as sim:
+        result = sim.run(scenario)
+    assert result.status == "OK", result.message
+    return result.data
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmpy_compile_rebuilds_a_bit_identical_fmu(three_fmus, model, tmp_path):
+    folder = tmp_path / "fmus"
+    folder.mkdir()
+    for m in MODELS:
+        shutil.copy(three_fmus[m], folder / f"{m}.fmu")
+    target = folder / f"{model}.fmu"
+    with zipfile.ZipFile(target) as archive:
+        original = archive.read(f"binaries/linux64/{model}.so")
+    result = subprocess.run([sys.executable, "-m", "fmpy", "compile", str(target)],
+                            capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
+    with zipfile.ZipFile(target) as archive:
+        rebuilt = archive.read(f"binaries/linux64/{model}.so")
+    assert rebuilt != original           # the binary was replaced by fmpy's build of sources/
+    ours = run_paper(three_fmus[model].parent)
+    theirs = run_paper(folder)
+    assert theirs.shape == ours.shape
+    assert np.array_equal(theirs, ours)
