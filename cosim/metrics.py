@@ -1,12 +1,16 @@
 """What a control engineer reads off one run, per channel (z, phi, theta, psi).
 
-Errors are e1 = plant.x - controller.x_d at each communication point (the
-same in both couplings); altitude in m, angles in deg. Inputs in N.
+Errors are e1 = x - controller.x_d at each communication point (the same in
+both couplings), with the plant's true x (plant.x_true; plant.x, the
+measurement, is the same unless sensor noise is on); altitude in m, angles in
+deg. Inputs in N. In rotor mode (plant actuator = 1) each rotor's commanded
+and delivered thrust and its time in saturation are added.
 """
 from __future__ import annotations
 
+import functools
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -32,6 +36,19 @@ class ChannelMetrics:
     input_variation_per_s: float    # N/s: total variation of u over the run, per second (chattering)
     time_above_limit: float         # s with |u| > input_limit
     input_limit: float
+    time_clamped: float = 0.0       # s the controller clamped u (limit_u): u != u_unsat
+
+
+@dataclass
+class RotorMetrics:
+    rotor: int                      # 1 front, 2 left, 3 back, 4 right (the plant's "+" layout)
+    peak_command: float             # N, max of the mixer's command F_cmd
+    peak_thrust: float              # N, max delivered thrust F_rotor
+    mean_thrust: float              # N
+    time_saturated: float           # s with F_cmd at or beyond 0 or F_max
+    time_at_max: float              # s with F_cmd >= F_max
+    time_at_zero: float             # s with F_cmd <= 0
+    F_max: float
 
 
 @dataclass
@@ -42,14 +59,20 @@ class RunMetrics:
     end_time: float
     after: float
     channels: list[ChannelMetrics]
+    rotors: list[RotorMetrics] = field(default_factory=list)   # empty unless the plant is in rotor mode
 
     def to_dict(self) -> dict:
         return asdict(self)
 
 
+def _true_x(result: RunResult, i: int) -> np.ndarray:
+    name = f"plant.x_true[{i}]"
+    return result.column(name if name in result.columns else f"plant.x[{i}]")
+
+
 def errors(result: RunResult) -> np.ndarray:
-    """e1 per channel in display units (m, deg), shape (rows, 4)."""
-    e = np.column_stack([result.column(f"plant.x[{i}]") - result.column(f"controller.x_d[{i}]") for i in range(1, 5)])
+    """e1 of the true state per channel in display units (m, deg), shape (rows, 4)."""
+    e = np.column_stack([_true_x(result, i) - result.column(f"controller.x_d[{i}]") for i in range(1, 5)])
     return e * np.array(TO_DISPLAY)
 
 
@@ -85,12 +108,63 @@ def channel_metrics(i: int, t: np.ndarray, e: np.ndarray, u: np.ndarray, after: 
         time_above_limit=float(np.sum(dt[above])), input_limit=limit)
 
 
+@functools.lru_cache(maxsize=None)
+def _plant_start(name: str) -> float:
+    """A plant parameter's start value from its modelDescription."""
+    from fmpy import read_model_description
+    from .fmu import fmu_path
+    md = read_model_description(str(fmu_path("QuadrotorPlant")))
+    return float(next(v.start for v in md.modelVariables if v.name == name))
+
+
+def _plant_parameter(result: RunResult, name: str) -> float:
+    value = result.scenario.plant.get(name)
+    return float(value) if value is not None else _plant_start(name)
+
+
+def rotor_mode(result: RunResult) -> bool:
+    return "plant.F_cmd[1]" in result.columns and _plant_parameter(result, "actuator") == 1
+
+
+def rotor_thrusts(result: RunResult) -> tuple[np.ndarray, np.ndarray]:
+    """Commanded (mixer, unsaturated) and delivered thrusts, shape (rows, 4) each, N."""
+    return tuple(np.column_stack([result.column(f"plant.{base}[{i}]") for i in range(1, 5)])
+                 for base in ("F_cmd", "F_rotor"))
+
+
+def rotor_metrics(result: RunResult) -> list[RotorMetrics]:
+    if not rotor_mode(result):
+        return []
+    f_max = _plant_parameter(result, "F_max")
+    command, thrust = rotor_thrusts(result)
+    dt = np.diff(result.time)
+    out = []
+    for i in range(4):
+        high, low = command[:-1, i] >= f_max, command[:-1, i] <= 0.0
+        out.append(RotorMetrics(
+            rotor=i + 1, peak_command=float(np.max(command[:, i])), peak_thrust=float(np.max(thrust[:, i])),
+            mean_thrust=float(np.mean(thrust[:, i])), time_saturated=float(np.sum(dt[high | low])),
+            time_at_max=float(np.sum(dt[high])), time_at_zero=float(np.sum(dt[low])), F_max=f_max))
+    return out
+
+
+def _time_clamped(result: RunResult, i: int) -> float:
+    name = f"controller.u_unsat[{i + 1}]"
+    if name not in result.columns:
+        return 0.0
+    clamped = result.column(name)[:-1] != result.column(f"controller.u[{i + 1}]")[:-1]
+    return float(np.sum(np.diff(result.time)[clamped]))
+
+
 def compute(result: RunResult) -> RunMetrics:
     cfg = result.scenario.metrics
     t, e, u = result.time, errors(result), inputs(result)
     channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
                 for i in range(4)]
-    return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels)
+    for i, c in enumerate(channels):
+        c.time_clamped = _time_clamped(result, i)
+    return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels,
+                      rotor_metrics(result))
 
 
 def _fmt(x: float | None, digits: int = 4) -> str:
@@ -114,9 +188,29 @@ def table(metrics: RunMetrics) -> str:
         ("TV(u)/s (N/s)", lambda c: _fmt(c.input_variation_per_s)),
         ("t above limit (s)", lambda c: f"{_fmt(c.time_above_limit)} [{_fmt(c.input_limit)} N]"),
     ]
+    if any(c.time_clamped > 0 for c in metrics.channels):   # only when the controller's limits acted
+        rows.append(("t u clamped (s)", lambda c: _fmt(c.time_clamped)))
     header = ["", *CHANNELS]
     body = [[label, *(f(c) for c in metrics.channels)] for label, f in rows]
-    widths = [max(len(r[k]) for r in [header, *body]) for k in range(len(header))]
-    line = lambda r: "  ".join(x.ljust(w) if k == 0 else x.rjust(w) for k, (x, w) in enumerate(zip(r, widths)))
+    lines = [f"scenario {metrics.scenario}", *_aligned([header, *body])]
+    if metrics.rotors:
+        lines += _aligned(_rotor_rows(metrics.rotors))
     status = f"status: {metrics.status}" + (f" at t = {metrics.end_time:.4f} s: {metrics.message}" if metrics.message else "")
-    return "\n".join([f"scenario {metrics.scenario}", line(header), *(line(r) for r in body), status])
+    return "\n".join([*lines, status])
+
+
+def _rotor_rows(rotors: list[RotorMetrics]) -> list[list[str]]:
+    rows = [
+        ("peak F_cmd (N)", lambda r: _fmt(r.peak_command)),
+        ("peak F (N)", lambda r: f"{_fmt(r.peak_thrust)} [{_fmt(r.F_max)} N]"),
+        ("mean F (N)", lambda r: _fmt(r.mean_thrust)),
+        ("t saturated (s)", lambda r: _fmt(r.time_saturated)),
+        ("t at F_max (s)", lambda r: _fmt(r.time_at_max)),
+        ("t at 0 N (s)", lambda r: _fmt(r.time_at_zero)),
+    ]
+    return [["", *(f"rotor {r.rotor}" for r in rotors)], *([label, *(f(r) for r in rotors)] for label, f in rows)]
+
+
+def _aligned(rows: list[list[str]]) -> list[str]:
+    widths = [max(len(r[k]) for r in rows) for k in range(len(rows[0]))]
+    return ["  ".join(x.ljust(w) if k == 0 else x.rjust(w) for k, (x, w) in enumerate(zip(r, widths))) for r in rows]

@@ -1,4 +1,4 @@
-"""The paper's two figures for one run: errors (Fig. 1) and inputs (Fig. 2)."""
+"""The paper's two figures for one run: errors (Fig. 1) and inputs (Fig. 2); rotor thrusts in rotor mode."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -9,10 +9,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .master import RunResult  # noqa: E402
-from .metrics import errors, inputs  # noqa: E402
+from .metrics import errors, inputs, rotor_thrusts  # noqa: E402
 
 ERROR_LABELS = ("height error (m)", "φ error (deg)", "θ error (deg)", "ψ error (deg)")
 INPUT_LABELS = ("height control input (N)", "φ control input (N)", "θ control input (N)", "ψ control input (N)")
+ROTOR_LABELS = ("rotor 1, front (N)", "rotor 2, left (N)", "rotor 3, back (N)", "rotor 4, right (N)")
 
 
 def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: Path,
@@ -41,3 +42,26 @@ def plot_errors(result: RunResult, path: Path) -> None:
 
 def plot_inputs(result: RunResult, path: Path) -> None:
     _grid(result, inputs(result), INPUT_LABELS, "Control inputs u", path, result.scenario.metrics.input_limit)
+
+
+def plot_rotors(result: RunResult, path: Path, f_max: float) -> None:
+    """Each rotor's mixer command (before saturation) and delivered thrust, with [0, F_max]."""
+    command, thrust = rotor_thrusts(result)
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True, sharey=True)
+    t = result.time
+    for i, ax in enumerate(axes.flat):
+        ax.plot(t, command[:, i], lw=0.6, color="tab:gray", label="commanded")
+        ax.plot(t, thrust[:, i], lw=0.8, color="tab:blue", label="delivered")
+        for level in (0.0, f_max):
+            ax.axhline(level, color="tab:red", ls="--", lw=0.8)
+        ax.set_ylim(-0.1 * f_max, 1.25 * f_max)
+        ax.set_ylabel(ROTOR_LABELS[i])
+        ax.grid(True, lw=0.3)
+    axes[0, 0].legend(loc="best", fontsize=8)
+    for ax in axes[1]:
+        ax.set_xlabel("time (s)")
+    status = "" if result.status == "OK" else f"  [{result.status} at t = {result.end_time:.3f} s]"
+    fig.suptitle(f"Rotor thrusts, saturated to [0, {f_max:g} N]: {result.scenario.name}{status}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
