@@ -8,7 +8,7 @@ from tqdm import tqdm
 
 from . import metrics as metrics_
 from .master import RunResult, Simulator
-from .plots import plot_errors, plot_inputs
+from .plots import plot_errors, plot_inputs, plot_rotors
 from .results import write_metrics, write_trajectory
 from .fmu import fmu_path
 from .scenario import FMU_SECTIONS, Scenario, load
@@ -53,6 +53,8 @@ def write_outputs(result: RunResult, m: metrics_.RunMetrics, out_dir: Path, plot
     if plots and len(result.data) > 1:
         plot_errors(result, out_dir / "errors.png")
         plot_inputs(result, out_dir / "inputs.png")
+        if m.rotors:    # the plant ran in rotor mode
+            plot_rotors(result, out_dir / "rotors.png", m.rotors[0].F_max)
 
 
 def run_scenario(path: str | Path, out_dir: Path | None = None, overrides: list[str] | None = None,
