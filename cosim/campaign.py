@@ -115,7 +115,7 @@ def _connect(workers: int, scheduler: str | None):
     if workers < 1:
         raise CampaignError(f"--workers {workers}: needs at least 1")
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           scheduler_port=0, dashboard_address=None, silence_logs=40)
+                           scheduler_port=0, dashboard_address="127.0.0.1:0", silence_logs=40)
     return Client(cluster), cluster
 
 

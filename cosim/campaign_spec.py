@@ -107,13 +107,13 @@ def run_id(overrides: tuple[str, ...]) -> str:
     return hashlib.sha256("\n".join(overrides).encode("utf-8")).hexdigest()[:12]
 
 
-def _flatten_keys(table: dict[str, Any], specs: set[str], prefix: str = "") -> dict[str, Any]:
+def _flatten_keys(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     """Quoted keys ("plant.seed") and dotted ones (plant.seed = ...) alike -> {"plant.seed": spec}."""
     out: dict[str, Any] = {}
     for key, value in table.items():
         name = f"{prefix}{key}"
-        if isinstance(value, dict) and value and not set(value) & specs:
-            out.update(_flatten_keys(value, specs, f"{name}."))
+        if not prefix and key in SECTIONS and isinstance(value, dict):
+            out.update(_flatten_keys(value, f"{name}."))
         else:
             out[name] = value
     return out
@@ -251,7 +251,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     for table in ("set", "grid", "random"):
         if not isinstance(data.get(table, {}), dict):
             _fail(source, f"[{table}]", "must be a table")
-    fixed = _flatten_keys(data.get("set", {}), set())
+    fixed = _flatten_keys(data.get("set", {}))
     for key, value in fixed.items():
         _check_key(source, "[set]", key)
         if not _is_value(value):
@@ -261,7 +261,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
         _check_key(source, "--set", key)
         fixed[key] = value
     grid = {}
-    for key, spec in _flatten_keys(data.get("grid", {}), GRID_SPECS).items():
+    for key, spec in _flatten_keys(data.get("grid", {})).items():
         _check_key(source, "[grid]", key)
         grid[key] = _grid_values(source, key, spec)
     rnd = data.get("random", {})
@@ -279,7 +279,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
         if not isinstance(table, dict) or not table:
             _fail(source, "[random.parameters]", "name at least one value to draw, e.g. "
                                                  "\"plant.seed\" = { integers = [0, 2147483647] }")
-        for key, spec in _flatten_keys(table, RANDOM_SPECS).items():
+        for key, spec in _flatten_keys(table).items():
             _check_key(source, "[random.parameters]", key)
             if key in grid:
                 _fail(source, f"[random.parameters] {json.dumps(key)}", "is already a [grid] key")

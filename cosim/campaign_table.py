@@ -4,7 +4,7 @@ The CSV is appended and flushed run by run, so an interrupted campaign (Ctrl-C,
 a lost client, a machine going down) keeps every run that finished, and
 --resume reads the ids back. Each line is written by one write() call; a line
 cut short by a kill is dropped on resume. Floats are written by repr and read
-back with pandas' round_trip parser: the numbers come back bit for bit.
+back by pandas (>= 3 parses them exactly): the numbers come back bit for bit.
 """
 from __future__ import annotations
 
@@ -68,7 +68,7 @@ def read_rows(path: Path, header: list[str]) -> pd.DataFrame:
         raise CampaignError(f"{path}: its columns are not this campaign's ({len(found)} vs {len(header)}); "
                             f"choose another --out or pass --overwrite")
     text = {c: str for c in ("run_id", "status", "message", "worker")}
-    table = pd.read_csv(path, float_precision="round_trip", dtype=text)
+    table = pd.read_csv(path, dtype=text)   # pandas 3 parses floats exactly (round trip)
     table["message"] = table["message"].fillna("")
     return table
 

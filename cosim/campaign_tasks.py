@@ -20,13 +20,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from . import metrics as metrics_
 from .master import Simulator
 from .metrics import CHANNELS, ChannelMetrics, compute
 from .scenario import apply_overrides, parse
 
-# ChannelMetrics' numbers, in their order; channel and unit are the column's name.
+# ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics
+# (rotor mode) as rotor1.* .. rotor4.*, NaN when the plant is not in rotor mode.
 METRIC_FIELDS = tuple(f.name for f in dataclasses.fields(ChannelMetrics) if f.name not in ("channel", "unit"))
-METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS)
+_ROTOR = getattr(metrics_, "RotorMetrics", None)
+ROTOR_FIELDS = tuple(f.name for f in dataclasses.fields(_ROTOR) if f.name != "rotor") if _ROTOR else ()
+METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS) + \
+    tuple(f"rotor{k}.{m}" for k in range(1, 5) for m in ROTOR_FIELDS)
 VOLATILE_COLUMNS = ("wall_time", "worker")      # differ from one execution to the next
 
 _SIMULATORS: dict[tuple[str, int], Simulator] = {}
@@ -87,6 +92,10 @@ def execute(task: Task) -> dict[str, Any]:
             for name in METRIC_FIELDS:
                 value = getattr(ch, name)
                 metrics[f"{ch.channel}.{name}"] = math.nan if value is None else float(value)
+        for rotor in getattr(m, "rotors", []):
+            for name in ROTOR_FIELDS:
+                value = getattr(rotor, name)
+                metrics[f"rotor{rotor.rotor}.{name}"] = math.nan if value is None else float(value)
     except Exception as error:  # noqa: BLE001 - a refused scenario or a fault is this run's row
         forget_simulator(task.fmu_dir)
         row.update(status="Error", message=str(error) or type(error).__name__, end_time=math.nan)

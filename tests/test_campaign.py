@@ -1,0 +1,204 @@
+"""Campaigns on a LocalCluster of 2 workers: every run in the table, bit-identical to runs done one
+by one, Discards kept with their message, a killed worker loses nothing, --resume redoes nothing."""
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from cosim.campaign import _connect, load_campaign, run_campaign
+from cosim.campaign_spec import CampaignError
+from cosim.campaign_table import comparable
+from cosim.campaign_tasks import METRIC_COLUMNS
+from cosim.master import Simulator
+from cosim.run import run_scenario
+
+from cosim_support import ROOT, SCENARIOS, ensure_fmus
+
+# 2 x 2 grid x 6 seeded samples = 24 runs of 3 s; k1[2] = 30000 ends in a Discard within 10 ms.
+SMALL = f"""
+name = "small"
+base = "{SCENARIOS / 'paper.toml'}"
+[set]
+"simulation.stop_time" = 3.0
+"metrics.after" = 1.5
+[grid]
+"plant.b[2]" = [0.4, 0.8]
+"controller.k1[2]" = [6.0, 30000.0]
+[random]
+seed = 1
+samples = 6
+[random.parameters]
+"plant.seed" = {{ integers = [1, 1000000] }}
+"plant.b[3]" = {{ uniform = [0.5, 1.0] }}
+"""
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    ensure_fmus()
+    path = tmp_path_factory.mktemp("campaign") / "small.toml"
+    path.write_text(SMALL)
+    return path
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """The library's own local cluster (2 processes, 1 thread each), shared by the tests of this module."""
+    client, local = _connect(2, None)
+    yield client, local
+    client.close()
+    local.close()
+
+
+@pytest.fixture(scope="module")
+def reference(small: Path, cluster, tmp_path_factory: pytest.TempPathFactory):
+    client, _ = cluster
+    out = tmp_path_factory.mktemp("reference")
+    return run_campaign(load_campaign(small), out, scheduler=client.scheduler.address, progress=False)
+
+
+def same(a: float, b: float) -> bool:
+    """The same bits (float.hex), NaN included: a metric that does not apply is NaN on both sides."""
+    return float(a).hex() == float(b).hex()
+
+
+def test_local_cluster_listens_on_loopback_only(cluster):
+    client, local = cluster
+    addresses = [local.scheduler_address, *client.scheduler_info()["workers"]]
+    assert len(addresses) == 3 and all(a.startswith("tcp://127.0.0.1:") for a in addresses), addresses
+    assert all(w["nthreads"] == 1 for w in client.scheduler_info()["workers"].values())
+
+
+def test_expansion_is_deterministic_and_samples_extend(small: Path):
+    a, b = load_campaign(small), load_campaign(small)
+    assert [r.run_id for r in a.runs] == [r.run_id for r in b.runs] and len(a.runs) == 24
+    assert len({r.run_id for r in a.runs}) == 24
+    text = SMALL.replace("samples = 6", "samples = 8")
+    more = small.with_name("more.toml")
+    more.write_text(text)
+    ids = {r.run_id for r in load_campaign(more).runs}
+    assert {r.run_id for r in a.runs} <= ids and len(ids) == 32
+
+
+def test_table_has_every_run_bit_identical_to_runs_one_by_one(small: Path, reference):
+    table = reference.table
+    campaign = reference.campaign
+    assert reference.complete and reference.lost == [] and len(table) == 24
+    assert list(table["run_id"]) == [r.run_id for r in campaign.runs]          # grid order
+    assert table["worker"].nunique() == 2                                     # both workers ran
+    parquet = pd.read_parquet(reference.out_dir / "runs.parquet")
+    pd.testing.assert_frame_equal(comparable(parquet), comparable(table))
+    with Simulator() as sim:
+        for run, (_, row) in zip(campaign.runs, table.iterrows()):
+            alone = run_scenario(campaign.base, None, list(run.overrides), simulator=sim, plots=False).metrics
+            assert row["status"] == alone.status and row["message"] == alone.message
+            assert same(row["end_time"], alone.end_time)
+            for ch in alone.channels:
+                for name, value in vars(ch).items():
+                    column = f"{ch.channel}.{name}"
+                    if column in METRIC_COLUMNS:
+                        expected = math.nan if value is None else float(value)
+                        assert same(row[column], expected), (run.run_id, column, row[column], expected)
+
+
+def test_a_discard_is_a_row_with_its_message(reference):
+    table = reference.table
+    failed = table[table["controller.k1[2]"] == 30000.0]
+    assert len(failed) == 12 and set(failed["status"]) == {"Discard"}
+    assert all("Assumption 1" in m for m in failed["message"]) and (failed["end_time"] < 0.01).all()
+    assert set(table[table["controller.k1[2]"] == 6.0]["status"]) == {"OK"}
+    summary = (reference.out_dir / "summary.txt").read_text()
+    assert "12 OK, 12 Discard, 0 Error" in summary and "Assumption 1 violated" in summary
+    for png in ("heatmap_settling.png", "heatmap_rms.png", "outcome_map.png", "histogram_rms.png"):
+        assert (reference.out_dir / png).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_killing_a_worker_mid_campaign_loses_no_run(small: Path, cluster, reference, tmp_path: Path):
+    client, _ = cluster
+    pids = client.run(os.getpid)           # worker address -> process id
+    killed: list[int] = []
+    rows: list[str] = []
+
+    def kill_the_other_worker(row: dict) -> None:
+        # After 3 rows, the worker that did not just report is in the middle of a run: kill it.
+        rows.append(row["run_id"])
+        if len(rows) == 3:
+            reporter = int(row["worker"].rsplit(":", 1)[1])
+            victim = next(p for p in pids.values() if p != reporter)
+            os.kill(victim, signal.SIGKILL)
+            killed.append(victim)
+
+    result = run_campaign(load_campaign(small), tmp_path, scheduler=client.scheduler.address, progress=False,
+                          plots=False, on_row=kill_the_other_worker)
+    assert killed and result.complete and result.lost == [] and result.executed == 24
+    pd.testing.assert_frame_equal(comparable(result.table), comparable(reference.table))
+    client.wait_for_workers(2, timeout=60)   # the nanny restarts the killed one for the next tests
+
+
+def test_resume_after_an_interruption_completes_without_redoing(small: Path, cluster, reference, tmp_path: Path):
+    client, _ = cluster
+    seen: list[str] = []
+
+    def interrupt_after_five(row: dict) -> None:
+        seen.append(row["run_id"])
+        if len(seen) == 5:
+            raise KeyboardInterrupt
+
+    first = run_campaign(load_campaign(small), tmp_path, scheduler=client.scheduler.address, progress=False,
+                         plots=False, on_row=interrupt_after_five)
+    assert first.interrupted and not first.complete and len(first.table) == 5
+    kept = first.table.set_index("run_id")[["wall_time", "worker"]]
+    with (tmp_path / "runs.csv").open("a") as f:
+        f.write("17,deadbeef0000,0.4")          # a line cut short by a kill
+    redone: list[str] = []
+    second = run_campaign(load_campaign(small), tmp_path, scheduler=client.scheduler.address, progress=False,
+                          plots=False, resume=True, on_row=lambda row: redone.append(row["run_id"]))
+    assert second.complete and second.skipped == 5 and second.executed == 19
+    assert not set(redone) & set(kept.index)
+    pd.testing.assert_frame_equal(comparable(second.table), comparable(reference.table))
+    after = second.table.set_index("run_id").loc[kept.index, ["wall_time", "worker"]]
+    pd.testing.assert_frame_equal(after, kept)               # the first five were not run again
+
+
+BAD = [
+    ('bsae = "x"', "bsae", "unknown key"),
+    ('base = "nowhere.toml"', "base", "no such scenario file"),
+    ('[grid]\n"plnt.b[2]" = [0.1]', '[grid] "plnt.b[2]"', "SECTION.NAME"),
+    ('[grid]\n"plant.bb[2]" = [0.1]', '[grid] "plant.bb[2]" = 0.1', "unknown key"),
+    ('[grid]\n"plant.m" = [6.8, -1.0]', '[grid] "plant.m" = -1.0', "must be > 0"),
+    ('[grid]\n"plant.b[2]" = { linspace = [0.1, 1.0] }', '[grid] "plant.b[2]"', "linspace = [start, stop, count]"),
+    ('[random]\nseed = 1\nsamples = 3\n[random.parameters]\n"plant.seed" = { poisson = [1, 2] }',
+     '[random.parameters] "plant.seed"', "uniform"),
+]
+
+
+@pytest.mark.parametrize("text, key, words", BAD)
+def test_bad_campaign_names_file_and_key(tmp_path: Path, text: str, key: str, words: str):
+    from cosim.campaign import validate
+    ensure_fmus()
+    path = tmp_path / "bad.toml"
+    base = "" if text.startswith(("base", "bsae")) else f'base = "{SCENARIOS / "paper.toml"}"\n'
+    path.write_text(base + text)
+    with pytest.raises(CampaignError) as caught:
+        validate(load_campaign(path))
+    message = str(caught.value)
+    assert message.startswith(f"{path}: {key}") and words in message, message
+
+
+def test_cli_campaign_runs_on_its_own_local_cluster(small: Path, tmp_path: Path):
+    def cli(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "cosim", "campaign", str(small), "--out", str(tmp_path),
+                               "--quiet", "--workers", "2", *args], cwd=ROOT, capture_output=True, text=True)
+    out = cli("--set", "simulation.stop_time=1.0", "--no-plots")
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "24 of 24 runs in the table" in out.stdout and "24 runs done" in out.stdout
+    assert (tmp_path / "runs.parquet").is_file() and len(pd.read_csv(tmp_path / "runs.csv")) == 24
+    again = cli("--set", "simulation.stop_time=1.0", "--no-plots")
+    assert again.returncode == 2 and "--resume" in again.stderr
