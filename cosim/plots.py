@@ -26,6 +26,12 @@ def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: 
             ax.axhline(limits[i], color="tab:red", ls="--", lw=0.8, label=f"limit {limits[i]:g} N")
             ax.legend(loc="best", fontsize=8)
         ax.set_ylabel(labels[i])
+    _finish(fig, axes, result, title, path)
+
+
+def _finish(fig, axes, result: RunResult, title: str, path: Path) -> None:
+    """Grid, time axis, the title with the run's status, and the file."""
+    for ax in axes.flat:
         ax.grid(True, lw=0.3)
     for ax in axes[1]:
         ax.set_xlabel("time (s)")
@@ -56,12 +62,5 @@ def plot_rotors(result: RunResult, path: Path, f_max: float) -> None:
             ax.axhline(level, color="tab:red", ls="--", lw=0.8)
         ax.set_ylim(-0.1 * f_max, 1.25 * f_max)
         ax.set_ylabel(ROTOR_LABELS[i])
-        ax.grid(True, lw=0.3)
     axes[0, 0].legend(loc="best", fontsize=8)
-    for ax in axes[1]:
-        ax.set_xlabel("time (s)")
-    status = "" if result.status == "OK" else f"  [{result.status} at t = {result.end_time:.3f} s]"
-    fig.suptitle(f"Rotor thrusts, saturated to [0, {f_max:g} N]: {result.scenario.name}{status}")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    _finish(fig, axes, result, f"Rotor thrusts, saturated to [0, {f_max:g} N]", path)

@@ -20,24 +20,17 @@ PAPER_K1 = "controller.k1=[1.0, 6.0, 3.0, 3.0]"
 
 
 @pytest.fixture(scope="module")
-def sim():
-    ensure_fmus()
-    with Simulator() as s:
-        yield s
-
-
-@pytest.fixture(scope="module")
-def run(sim):
+def run():
     """run(name, *overrides) -> (RunResult, RunMetrics), each run once per module."""
+    ensure_fmus()
     done = {}
-
-    def get(name: str, *overrides: str):
-        key = (name, overrides)
-        if key not in done:
-            result = sim.run(scenario(name, *overrides))
-            done[key] = (result, compute_metrics(result))
-        return done[key]
-    return get
+    with Simulator() as sim:
+        def get(name: str, *overrides: str):
+            if (name, overrides) not in done:
+                result = sim.run(scenario(name, *overrides))
+                done[name, overrides] = (result, compute_metrics(result))
+            return done[name, overrides]
+        yield get
 
 
 def channel(m, name):
