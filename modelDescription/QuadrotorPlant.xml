@@ -344,42 +344,42 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="x[1]" valueReference="54" causality="output" variability="continuous" initial="calculated"
-        description="Measured altitude z x1 (m)">
+        description="Measured altitude z x1 (m): the true value (x_true[1]) plus the sensor noise, off by default">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="x[2]" valueReference="55" causality="output" variability="continuous" initial="calculated"
-        description="Measured roll phi x2 (rad)">
+        description="Measured roll phi x2 (rad): the true value (x_true[2]) plus the sensor noise, off by default">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="x[3]" valueReference="56" causality="output" variability="continuous" initial="calculated"
-        description="Measured pitch theta x3 (rad)">
+        description="Measured pitch theta x3 (rad): the true value (x_true[3]) plus the sensor noise, off by default">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="x[4]" valueReference="57" causality="output" variability="continuous" initial="calculated"
-        description="Measured yaw psi x4 (rad)">
+        description="Measured yaw psi x4 (rad): the true value (x_true[4]) plus the sensor noise, off by default">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="xdot[1]" valueReference="58" causality="output" variability="continuous" initial="calculated"
-        description="Measured altitude z rate xdot1 (m/s)">
+        description="Measured altitude z rate xdot1 (m/s): the true value (xdot_true[1]) plus the sensor noise, off by default">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="xdot[2]" valueReference="59" causality="output" variability="continuous" initial="calculated"
-        description="Measured roll phi rate xdot2 (rad/s)">
+        description="Measured roll phi rate xdot2 (rad/s): the true value (xdot_true[2]) plus the sensor noise, off by default">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="xdot[3]" valueReference="60" causality="output" variability="continuous" initial="calculated"
-        description="Measured pitch theta rate xdot3 (rad/s)">
+        description="Measured pitch theta rate xdot3 (rad/s): the true value (xdot_true[3]) plus the sensor noise, off by default">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="xdot[4]" valueReference="61" causality="output" variability="continuous" initial="calculated"
-        description="Measured yaw psi rate xdot4 (rad/s)">
+        description="Measured yaw psi rate xdot4 (rad/s): the true value (xdot_true[4]) plus the sensor noise, off by default">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 63 -->
