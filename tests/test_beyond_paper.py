@@ -110,10 +110,10 @@ def test_sensor_noise_degrades_tracking_within_bounds(run):
     result, m = run("sensor-noise")
     clean, paper = run("paper")
     assert m.status == "OK"
-    assert channel(m, "z").rms_error_after < 0.03                        # m, true error
+    assert channel(m, "z").rms_error_after < 0.01                        # m, true error (3 mm; 1 mm clean)
     for name in ("phi", "theta", "psi"):
-        assert channel(m, name).rms_error_after < 0.15                   # deg
-        assert channel(m, name).max_error_after < 0.6
+        assert channel(m, name).rms_error_after < 0.05                   # deg (0.03; 0.015 clean)
+        assert channel(m, name).max_error_after < 0.15
     # The RISE law passes the noise to u: chattering grows by an order of magnitude or more.
     assert channel(m, "z").input_variation_per_s > 20 * channel(paper, "z").input_variation_per_s
     noise = result.column("plant.x[2]") - result.column("plant.x_true[2]")
