@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 import tomllib
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -42,6 +43,7 @@ class CampaignResult:
     executed: int = 0               # runs done by this call
     skipped: int = 0                # runs found in the output already (resume)
     lost: list[str] = field(default_factory=list)   # run ids whose task failed after its retries
+    lost_reason: str = ""           # the first such failure, as Dask reported it
     interrupted: bool = False
     elapsed: float = 0.0            # s from the first submission to the last row
     startup: float = 0.0            # s to start (or reach) the cluster
@@ -65,7 +67,7 @@ class CampaignResult:
         if self.interrupted:
             text += "; interrupted"
         if self.lost:
-            text += f"; {len(self.lost)} lost (their workers died more than the retries allow)"
+            text += f"; {len(self.lost)} lost to the cluster, not to the runs: {self.lost_reason}"
         if not self.complete:
             text += f"; {len(self.campaign.runs) - len(self.table)} missing: run again with --resume"
         return text
@@ -169,7 +171,9 @@ def _execute(pending: list[Task], workers: int, scheduler: str | None, retries: 
     futures = []
     try:
         start = time.perf_counter()
-        futures = [client.submit(execute, t, key=f"run-{t.run_id}", retries=retries, pure=False) for t in pending]
+        token = uuid.uuid4().hex[:8]   # fresh keys: a cancelled run of an earlier call never stands in
+        futures = [client.submit(execute, t, key=f"run-{t.run_id}-{token}", retries=retries, pure=False)
+                   for t in pending]
         ids = {f.key: t.run_id for f, t in zip(futures, pending)}
         total = result.skipped + len(pending)
         with tqdm(total=total, initial=result.skipped, unit="run", disable=not progress,
@@ -177,8 +181,9 @@ def _execute(pending: list[Task], workers: int, scheduler: str | None, retries: 
             for future in as_completed(futures):
                 try:
                     row = future.result()
-                except Exception:   # noqa: BLE001 - a task lost after its retries (not a run's outcome)
+                except Exception as error:   # noqa: BLE001 - a task lost after its retries (not a run's outcome)
                     result.lost.append(ids[future.key])
+                    result.lost_reason = result.lost_reason or " ".join(f"{type(error).__name__}: {error}".split())
                     continue
                 finally:
                     bar.update(1)

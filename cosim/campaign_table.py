@@ -97,7 +97,7 @@ def write_final(table: pd.DataFrame, out_dir: Path) -> None:
 
 
 def comparable(table: pd.DataFrame) -> pd.DataFrame:
-    """The table without what changes from one execution to the next (wall time, worker)."""
+    """The table without what changes from one execution to the next (wall and CPU time, worker)."""
     return table.drop(columns=[c for c in VOLATILE_COLUMNS if c in table.columns])
 
 

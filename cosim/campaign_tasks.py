@@ -32,7 +32,7 @@ _ROTOR = getattr(metrics_, "RotorMetrics", None)
 ROTOR_FIELDS = tuple(f.name for f in dataclasses.fields(_ROTOR) if f.name != "rotor") if _ROTOR else ()
 METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS) + \
     tuple(f"rotor{k}.{m}" for k in range(1, 5) for m in ROTOR_FIELDS)
-VOLATILE_COLUMNS = ("wall_time", "worker")      # differ from one execution to the next
+VOLATILE_COLUMNS = ("wall_time", "cpu_time", "worker")   # differ from one execution to the next
 
 _SIMULATORS: dict[tuple[str, int], Simulator] = {}
 
@@ -79,7 +79,7 @@ def cell(value: Any) -> Any:
 
 def execute(task: Task) -> dict[str, Any]:
     """Run one campaign run on this process's Simulator; every outcome is a row."""
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {"index": task.index, "run_id": task.run_id,
                            **{k: cell(v) for k, v in task.values.items()}}
     metrics = dict.fromkeys(METRIC_COLUMNS, math.nan)
@@ -101,5 +101,6 @@ def execute(task: Task) -> dict[str, Any]:
         row.update(status="Error", message=str(error) or type(error).__name__, end_time=math.nan)
     row.update(metrics)
     row["wall_time"] = time.perf_counter() - start
+    row["cpu_time"] = time.process_time() - cpu     # wall_time minus this: waiting for a core
     row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
     return row

@@ -154,7 +154,7 @@ def test_resume_after_an_interruption_completes_without_redoing(small: Path, clu
     first = run_campaign(load_campaign(small), tmp_path, scheduler=client.scheduler.address, progress=False,
                          plots=False, on_row=interrupt_after_five)
     assert first.interrupted and not first.complete and len(first.table) == 5
-    kept = first.table.set_index("run_id")[["wall_time", "worker"]]
+    kept = first.table.set_index("run_id")[["wall_time", "cpu_time", "worker"]]
     with (tmp_path / "runs.csv").open("a") as f:
         f.write("17,deadbeef0000,0.4")          # a line cut short by a kill
     redone: list[str] = []
@@ -163,7 +163,7 @@ def test_resume_after_an_interruption_completes_without_redoing(small: Path, clu
     assert second.complete and second.skipped == 5 and second.executed == 19
     assert not set(redone) & set(kept.index)
     pd.testing.assert_frame_equal(comparable(second.table), comparable(reference.table))
-    after = second.table.set_index("run_id").loc[kept.index, ["wall_time", "worker"]]
+    after = second.table.set_index("run_id").loc[kept.index, ["wall_time", "cpu_time", "worker"]]
     pd.testing.assert_frame_equal(after, kept)               # the first five were not run again
 
 

@@ -1,0 +1,88 @@
+"""Campaign throughput: the paper scenario N times (N noise seeds) on 1 and on 2 Dask workers.
+
+Prints runs per second on each, the speed-up (goal >= 1.8x with 2 workers on
+2 cores) and the per-run cost against one in-process run done the way `cosim
+run` does it (parse, simulate on a reused Simulator, compute metrics), whose
+goal is within 1.5x. Cluster start-up is reported apart: it is paid once per
+campaign, not per run. A benchmark prints figures; it asserts nothing.
+
+    .venv/bin/python benchmarks/bench_campaign.py [--runs 200] [--baseline 20]
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import tempfile
+import time
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from cosim.campaign import run_campaign  # noqa: E402
+from cosim.campaign_spec import parse_campaign  # noqa: E402
+from cosim.master import Simulator  # noqa: E402
+from cosim.metrics import compute  # noqa: E402
+from cosim.run import load_scenario  # noqa: E402
+
+MONTE_CARLO = ROOT / "scenarios" / "campaigns" / "monte-carlo-noise.toml"
+
+
+def paper_campaign(runs: int):
+    """monte-carlo-noise.toml cut to `runs` samples: the paper scenario, one noise seed per run."""
+    data = tomllib.loads(MONTE_CARLO.read_text())
+    data["random"]["samples"] = runs
+    return parse_campaign(data, MONTE_CARLO)
+
+
+def in_process(campaign, n: int) -> float:
+    """Seconds per run on one Simulator in this process (after one warm-up run)."""
+    with Simulator() as sim:
+        times = []
+        for run in campaign.runs[:n + 1]:
+            start = time.perf_counter()
+            compute(sim.run(load_scenario(campaign.base, list(run.overrides))))
+            times.append(time.perf_counter() - start)
+    return statistics.mean(times[1:])
+
+
+def on_workers(campaign, workers: int, out: Path):
+    result = run_campaign(campaign, out, workers=workers, overwrite=True, progress=False, plots=False)
+    assert result.complete and not result.lost, result.note()
+    return result
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=200)
+    parser.add_argument("--baseline", type=int, default=20, help="in-process runs timed for the baseline")
+    args = parser.parse_args()
+    campaign = paper_campaign(args.runs)
+    alone = in_process(campaign, args.baseline)
+    print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} (1 min) at the start")
+    print(f"in-process: {alone * 1e3:.1f} ms per run ({args.baseline} runs of the paper scenario, 40 s at 1 ms)")
+    figures = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for workers in (1, 2):
+            load = os.getloadavg()[0]   # other processes on the 2 cores skew the figures: shown
+            r = on_workers(campaign, workers, Path(tmp) / f"w{workers}")
+            rate = args.runs / r.elapsed
+            figures[workers] = rate
+            print(f"{workers} worker{'s' if workers > 1 else ' '}: {args.runs} runs in {r.elapsed:.1f} s = "
+                  f"{rate:.2f} runs/s; per run {workers * r.elapsed / args.runs * 1e3:.1f} ms of a core "
+                  f"= {workers * r.elapsed / args.runs / alone:.2f}x in-process "
+                  f"(worker-side {r.table['wall_time'].mean() * 1e3:.1f} ms wall, "
+                  f"{r.table['cpu_time'].mean() * 1e3:.1f} ms CPU); cluster start {r.startup:.1f} s; "
+                  f"load average before {load:.2f}")
+    speedup = figures[2] / figures[1]
+    per_run = 1 / figures[1] / alone
+    print(f"speed-up 2 vs 1 worker: {speedup:.2f}x (goal >= 1.8x: {'met' if speedup >= 1.8 else 'NOT met'})")
+    print(f"per-run cost on 1 worker vs in-process: {per_run:.2f}x (goal <= 1.5x: "
+          f"{'met' if per_run <= 1.5 else 'NOT met'})")
+
+
+if __name__ == "__main__":
+    main()
