@@ -47,14 +47,26 @@ class Variable:
     description: str
 
 
-# fmpy's native logger proxy keeps one Python logger per process, so every
-# instance shares this dispatcher, which routes each message by the
-# componentEnvironment the instance was given to that instance's list.
+# Each instance's messages go to its own list. The logger is cosimLogger of
+# build/lib/libcosimloop.so (cosim/native/cosim_loop.c): it formats the
+# variadic message and calls the sink stored in the instance's own
+# componentEnvironment. fmpy's formatting proxy is the fallback when that
+# library is not built; it keeps one logger per process, so sinks are also
+# found by the environment's address.
+NATIVE_LIBRARY = REPO_ROOT / "build" / "lib" / "libcosimloop.so"
+_SINK_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p)
+
+
+class _LogEnvironment(ctypes.Structure):
+    """Mirror of LogEnvironment in cosim/native/cosim_loop.c."""
+    _fields_ = [("sink", _SINK_TYPE)]
+
+
 _LOG_SINKS: dict[int, list[str]] = {}
 
 
 def _dispatch(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
-    text = message.decode("utf-8", "replace")
+    text = message.decode("utf-8", "replace") if message else ""
     sink = _LOG_SINKS.get(env or 0)
     if sink is None:
         print(f"[{STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status}] "
@@ -63,17 +75,16 @@ def _dispatch(env: Any, instance: bytes, status: int, category: bytes, message: 
         sink.append(text)
 
 
-_DISPATCH = fmi2CallbackLoggerTYPE(_dispatch)
-try:
-    from fmpy.logging import addLoggerProxy as _proxy
-except (ImportError, OSError, AttributeError):
-    _proxy = None
+_SINK = _SINK_TYPE(_dispatch)
+_FALLBACK_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
 
 
-def _register(sink: list[str]) -> int:
-    key = max(_LOG_SINKS, default=0) + 1
-    _LOG_SINKS[key] = sink
-    return key
+@functools.cache
+def _native_logger() -> int | None:
+    """The address of cosimLogger, or None when build.py has not built the library."""
+    if not NATIVE_LIBRARY.is_file():
+        return None
+    return ctypes.cast(ctypes.CDLL(str(NATIVE_LIBRARY)).cosimLogger, ctypes.c_void_p).value
 
 
 @functools.cache
@@ -119,13 +130,19 @@ class FMU:
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         callbacks = fmi2CallbackFunctions()
-        callbacks.logger = _DISPATCH
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        self._sink_key = _register(self.messages)
+        self._log_env = _LogEnvironment(_SINK)
+        self._sink_key = ctypes.addressof(self._log_env)
+        _LOG_SINKS[self._sink_key] = self.messages
         callbacks.componentEnvironment = self._sink_key
-        if _proxy is not None:  # fmpy's native proxy formats the variadic message before Python sees it
-            _proxy(ctypes.byref(callbacks))
+        native = _native_logger()
+        if native is not None:
+            callbacks.logger = ctypes.cast(native, fmi2CallbackLoggerTYPE)
+        else:
+            from fmpy.logging import addLoggerProxy
+            callbacks.logger = _FALLBACK_LOGGER
+            addLoggerProxy(ctypes.byref(callbacks))
         return callbacks
 
     def take_messages(self) -> list[str]:

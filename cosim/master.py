@@ -24,11 +24,10 @@ from typing import Callable
 
 import numpy as np
 
-from .fmu import FMU, REPO_ROOT, STATUS_NAMES, FMUError, fmu_path
+from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, fmu_path
 from .scenario import FMU_SECTIONS, Scenario, ScenarioError
 
 ProgressCallback = Callable[[int, int], None]
-NATIVE_LOOP = REPO_ROOT / "build" / "lib" / "libcosimloop.so"
 CHUNK = 4000   # steps per call into the native loop, between progress updates
 
 
@@ -41,7 +40,7 @@ class _LoopSpec(ctypes.Structure):
          ("plantBuffer", ctypes.c_void_p), ("controllerBuffer", ctypes.c_void_p)]
 
 
-def _native_loop(path: Path = NATIVE_LOOP):
+def _native_loop(path: Path = NATIVE_LIBRARY):
     """The compiled loop (build.py builds it), or None when it is not built."""
     if not path.is_file():
         return None
@@ -182,7 +181,7 @@ class Simulator:
         """native: step in C (True), in Python (False), or in C when build.py built the loop (None)."""
         self.native = _native_loop() if native is not False else None
         if native and self.native is None:
-            raise FileNotFoundError(f"{NATIVE_LOOP}: not found; build it with `python build.py`")
+            raise FileNotFoundError(f"{NATIVE_LIBRARY}: not found; build it with `python build.py`")
         self.fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
         self.plant = FMU(self.fmus["plant"], "plant")
         self.controller = FMU(self.fmus["controller"], "controller")

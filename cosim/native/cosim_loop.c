@@ -4,7 +4,9 @@
 // buffers, and it makes exactly the calls of the Python reference loop
 // (Loop.run in master.py), in the same order with the same arguments, so
 // that both paths give bit-identical trajectories.
+#include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 
 typedef int (*GetRealFunction)(void *, const unsigned *, size_t, double *);
 typedef int (*SetRealFunction)(void *, const unsigned *, size_t, const double *);
@@ -87,4 +89,30 @@ long cosimLoop(const LoopSpec *s, double t0, double h, long n, long kBegin, long
         }
     }
     return k;
+}
+
+// The importer's logger for cosim's FMU instances. fmi2CallbackLogger is
+// variadic, which ctypes cannot receive, and fmpy's own formatting proxy keeps
+// one Python logger per process, so messages of several importers' instances
+// would mix. This one formats the message and hands it to the sink stored in
+// the instance's own componentEnvironment: no state outside the instance.
+typedef void (*LogSink)(void *environment, const char *instance, int status, const char *category,
+                        const char *message);
+
+typedef struct {
+    LogSink sink;
+} LogEnvironment;
+
+__attribute__((visibility("default")))
+void cosimLogger(void *environment, const char *instance, int status, const char *category, const char *format, ...);
+
+void cosimLogger(void *environment, const char *instance, int status, const char *category, const char *format, ...) {
+    char message[2048];
+    va_list args;
+    const LogEnvironment *env = (const LogEnvironment *)environment;
+    if (!env || !env->sink) return;
+    va_start(args, format);
+    vsnprintf(message, sizeof message, format ? format : "", args);
+    va_end(args);
+    env->sink(environment, instance ? instance : "", status, category ? category : "", message);
 }
