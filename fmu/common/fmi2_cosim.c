@@ -181,6 +181,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
     size_t i;
     int k;
     ENTER("fmi2SetDebugLogging", ANY_STATE);
+    LOG_CALL(inst, "fmi2SetDebugLogging(loggingOn=%d, nCategories=%lu)", (int)loggingOn, (unsigned long)nCategories);
     if (nCategories == 0) {
         inst->log.categories = loggingOn ? (LOG_ERROR | LOG_DISCARD | LOG_WARNING | LOG_CALLS) : 0u;
         return fmi2OK;
@@ -383,6 +384,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
         const VariableInfo *info = lookup(inst, "fmi2GetReal", vr[i], TYPE_REAL);
         if (!info) return fmi2Error;
         value[i] = *(const double *)address(inst, info);
+        LOG_CALL(inst, "fmi2GetReal(vr=%u) = %.17g", (unsigned)vr[i], value[i]);
     }
     return status;
 }
@@ -395,6 +397,7 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
         const VariableInfo *info = lookup(inst, "fmi2GetInteger", vr[i], TYPE_INTEGER);
         if (!info) return fmi2Error;
         value[i] = *(const fmi2Integer *)address(inst, info);
+        LOG_CALL(inst, "fmi2GetInteger(vr=%u) = %d", (unsigned)vr[i], (int)value[i]);
     }
     return fmi2OK;
 }
@@ -407,12 +410,14 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
         const VariableInfo *info = lookup(inst, "fmi2GetBoolean", vr[i], TYPE_BOOLEAN);
         if (!info) return fmi2Error;
         value[i] = *(const fmi2Boolean *)address(inst, info);
+        LOG_CALL(inst, "fmi2GetBoolean(vr=%u) = %d", (unsigned)vr[i], (int)value[i]);
     }
     return fmi2OK;
 }
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
     ENTER("fmi2GetString", MASK_GET);
+    LOG_CALL(inst, "fmi2GetString(nvr=%lu)", (unsigned long)nvr);
     CHECK_ARRAYS("fmi2GetString");
     if (nvr > 0) {
         logError(&inst->log, "fmi2GetString: Unknown value reference %u: %s has no String variables.",
@@ -471,6 +476,7 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
     ENTER("fmi2SetString", MASK_SET);
+    LOG_CALL(inst, "fmi2SetString(nvr=%lu)", (unsigned long)nvr);
     CHECK_ARRAYS("fmi2SetString");
     if (nvr > 0) {
         logError(&inst->log, "fmi2SetString: Unknown value reference %u: %s has no String variables.",
@@ -484,6 +490,7 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
     ENTER("fmi2GetFMUstate", ANY_STATE);
+    LOG_CALL(inst, "fmi2GetFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2GetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     if (!*FMUstate) {
         *FMUstate = inst->callbacks.allocateMemory(1, sizeof(Snapshot));
@@ -498,6 +505,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
     ENTER("fmi2SetFMUstate", ANY_STATE);
+    LOG_CALL(inst, "fmi2SetFMUstate(FMUstate=%p)", FMUstate);
     if (isNull(inst, "fmi2SetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     memcpy(&inst->s, FMUstate, sizeof(Snapshot));
     return fmi2OK;
@@ -505,6 +513,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
     ENTER("fmi2FreeFMUstate", ANY_STATE);
+    LOG_CALL(inst, "fmi2FreeFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2FreeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     if (*FMUstate) inst->callbacks.freeMemory(*FMUstate);
     *FMUstate = NULL;
@@ -513,6 +522,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size) {
     ENTER("fmi2SerializedFMUstateSize", ANY_STATE);
+    LOG_CALL(inst, "fmi2SerializedFMUstateSize(FMUstate=%p)", FMUstate);
     if (isNull(inst, "fmi2SerializedFMUstateSize", FMUstate, "FMUstate") ||
         isNull(inst, "fmi2SerializedFMUstateSize", size, "size")) return fmi2Error;
     *size = sizeof(StateHeader) + sizeof(Snapshot);
@@ -531,6 +541,7 @@ static void fillHeader(StateHeader *header) {
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
     StateHeader header;
     ENTER("fmi2SerializeFMUstate", ANY_STATE);
+    LOG_CALL(inst, "fmi2SerializeFMUstate(FMUstate=%p, size=%lu)", FMUstate, (unsigned long)size);
     if (isNull(inst, "fmi2SerializeFMUstate", FMUstate, "FMUstate") ||
         isNull(inst, "fmi2SerializeFMUstate", serializedState, "serializedState")) return fmi2Error;
     if (size < sizeof header + sizeof(Snapshot)) {
@@ -593,6 +604,7 @@ static int validSnapshot(Instance *inst, const Snapshot *s) {
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *FMUstate) {
     Snapshot snapshot;
     ENTER("fmi2DeSerializeFMUstate", ANY_STATE);
+    LOG_CALL(inst, "fmi2DeSerializeFMUstate(size=%lu)", (unsigned long)size);
     if (isNull(inst, "fmi2DeSerializeFMUstate", serializedState, "serializedState") ||
         isNull(inst, "fmi2DeSerializeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     if (!validImage(inst, serializedState, size)) return fmi2Error;
@@ -703,12 +715,14 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
 
 fmi2Status fmi2CancelStep(fmi2Component c) {
     ENTER("fmi2CancelStep", ANY_STATE);
+    LOG_CALL(inst, "fmi2CancelStep()");
     logError(&inst->log, "fmi2CancelStep: %s runs doStep synchronously; there is no step to cancel.", MODEL_IDENTIFIER);
     return fmi2Error;
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) {
     ENTER("fmi2GetStatus", MASK_STATUS);
+    LOG_CALL(inst, "fmi2GetStatus(s=%d)", (int)s);
     (void)value;
     logError(&inst->log, "fmi2GetStatus: Status kind %d is not available: %s runs doStep synchronously.",
              (int)s, MODEL_IDENTIFIER);
@@ -717,6 +731,7 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *va
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
     ENTER("fmi2GetRealStatus", MASK_STATUS);
+    LOG_CALL(inst, "fmi2GetRealStatus(s=%d)", (int)s);
     if (isNull(inst, "fmi2GetRealStatus", value, "value")) return fmi2Error;
     if (s != fmi2LastSuccessfulTime) {
         logError(&inst->log, "fmi2GetRealStatus: Status kind %d is not a Real status; use fmi2LastSuccessfulTime.", (int)s);
@@ -728,6 +743,7 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value) {
     ENTER("fmi2GetIntegerStatus", MASK_STATUS);
+    LOG_CALL(inst, "fmi2GetIntegerStatus(s=%d)", (int)s);
     (void)value;
     logError(&inst->log, "fmi2GetIntegerStatus: Status kind %d is not an Integer status of %s.", (int)s, MODEL_IDENTIFIER);
     return fmi2Error;
@@ -735,6 +751,7 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) {
     ENTER("fmi2GetBooleanStatus", MASK_STATUS);
+    LOG_CALL(inst, "fmi2GetBooleanStatus(s=%d)", (int)s);
     if (isNull(inst, "fmi2GetBooleanStatus", value, "value")) return fmi2Error;
     if (s != fmi2Terminated) {
         logError(&inst->log, "fmi2GetBooleanStatus: Status kind %d is not a Boolean status; use fmi2Terminated.", (int)s);
@@ -746,6 +763,7 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value) {
     ENTER("fmi2GetStringStatus", MASK_STATUS);
+    LOG_CALL(inst, "fmi2GetStringStatus(s=%d)", (int)s);
     (void)value;
     logError(&inst->log, "fmi2GetStringStatus: Status kind %d is not a String status of %s.", (int)s, MODEL_IDENTIFIER);
     return fmi2Error;
