@@ -49,6 +49,13 @@ def in_process(campaign, n: int) -> float:
     return statistics.mean(times[1:])
 
 
+def busy_seconds() -> float:
+    """CPU seconds the whole machine has been busy (all processes, all cores), from /proc/stat."""
+    fields = [int(x) for x in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
+    idle = fields[3] + fields[4]
+    return (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+
+
 def on_workers(campaign, workers: int, out: Path):
     result = run_campaign(campaign, out, workers=workers, overwrite=True, progress=False, plots=False)
     assert result.complete and not result.lost, result.note()
@@ -68,7 +75,10 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for workers in (1, 2):
             load = os.getloadavg()[0]   # other processes on the 2 cores skew the figures: shown
+            busy = busy_seconds()
             r = on_workers(campaign, workers, Path(tmp) / f"w{workers}")
+            others = busy_seconds() - busy - r.table["cpu_time"].sum()   # not the runs' own CPU
+            share = max(0.0, others) / (r.elapsed + r.startup)  # cores' worth, incl. scheduler and client
             rate = args.runs / r.elapsed
             figures[workers] = rate
             print(f"{workers} worker{'s' if workers > 1 else ' '}: {args.runs} runs in {r.elapsed:.1f} s = "
@@ -76,8 +86,10 @@ def main() -> None:
                   f"= {workers * r.elapsed / args.runs / alone:.2f}x in-process "
                   f"(worker-side {r.table['wall_time'].mean() * 1e3:.1f} ms wall, "
                   f"{r.table['cpu_time'].mean() * 1e3:.1f} ms CPU); cluster start {r.startup:.1f} s; "
-                  f"load average before {load:.2f}")
+                  f"load average before {load:.2f}; besides the runs, {share:.2f} cores were busy "
+                  f"(scheduler, client, other processes)")
     speedup = figures[2] / figures[1]
+    # Were the two cores free, 2 workers would run at 2 / (per-run CPU) : the CPU-bound ceiling.
     per_run = 1 / figures[1] / alone
     print(f"speed-up 2 vs 1 worker: {speedup:.2f}x (goal >= 1.8x: {'met' if speedup >= 1.8 else 'NOT met'})")
     print(f"per-run cost on 1 worker vs in-process: {per_run:.2f}x (goal <= 1.5x: "
