@@ -31,14 +31,13 @@ import hashlib
 import itertools
 import json
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from .scenario import ScenarioError
+from .scenario import ScenarioError, read_toml
 
 CAMPAIGN_KEYS = {"name", "description", "base", "set", "grid", "random"}
 RANDOM_KEYS = {"seed", "samples", "parameters"}
@@ -294,13 +293,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
 def load_campaign(path: str | Path, overrides: list[str] | None = None) -> Campaign:
     """Read and expand a campaign file (values are checked against the FMUs by campaign.validate)."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CampaignError(f"{path}: no such campaign file") from None
-    except tomllib.TOMLDecodeError as error:
-        raise CampaignError(f"{path}: not valid TOML: {error}") from None
-    return parse_campaign(data, path, overrides)
+    return parse_campaign(read_toml(path, "campaign", CampaignError), path, overrides)
 
 
 def probe_values(c: Campaign) -> list[tuple[str, str, Any]]:
