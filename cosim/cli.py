@@ -33,11 +33,15 @@ def _verify(args: argparse.Namespace) -> int:
     write_json(verification, out / "verify.json")
     print(table(verification))
     print(f"wrote verify.json to {out}/")
-    return EXIT_OK if verification.report.holds else EXIT_FAILED
+    return EXIT_OK if verification.holds else EXIT_FAILED
 
 
 def _campaign(args: argparse.Namespace) -> int:
-    from .campaign import load_campaign, run_campaign, summary
+    from .campaign import CampaignError, load_campaign, run_campaign, summary
+    if args.workers < 1:
+        raise CampaignError(f"--workers {args.workers}: a local cluster needs at least 1 worker")
+    if args.resume and args.overwrite:
+        raise CampaignError("--resume and --overwrite contradict each other: pass one of them")
     campaign = load_campaign(args.campaign, args.set)
     result = run_campaign(campaign, Path(args.out) if args.out else None, workers=args.workers,
                           scheduler=args.scheduler, resume=args.resume, overwrite=args.overwrite,
@@ -59,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
                                      "paper's two figures; print the metrics table.")
     run.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
-    run.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario name>)")
+    run.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario file name without .toml>)")
     run.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
                      help="override one value for this run, e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], "
                           "simulation.step=5e-4 (repeatable)")
@@ -72,7 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
                                         "write verify.json. Exit 0 when every condition holds, 1 when one fails, "
                                         "2 on bad input.")
     verify.add_argument("scenario", help="scenario file, e.g. scenarios/smooth-disturbance.toml")
-    verify.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario name>)")
+    verify.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario file name without .toml>)")
     verify.add_argument("--set", metavar="NAME=VALUE", action="append", default=[], help="as for run")
     verify.set_defaults(handler=_verify)
     campaign = sub.add_parser("campaign", help="many runs of one scenario on Dask: runs.csv/.parquet, maps, summary",

@@ -205,5 +205,15 @@ class FMU:
         self.call("fmi2GetReal", vrs, len(names), out)
         return list(out)
 
+    def parameter_values(self, overrides: dict[str, Any]) -> dict[str, Any]:
+        """Every parameter's value in a run: its start value, or the scenario's."""
+        def typed(v: Variable) -> Any:
+            if v.type == "Boolean":
+                return str(v.start).lower() == "true"
+            return int(v.start) if v.type == "Integer" else float(v.start)
+        values = {n: typed(v) for n, v in self.variables.items() if v.causality == "parameter"}
+        values.update(overrides)
+        return values
+
     def names(self, causalities: tuple[str, ...], type_: str = "Real") -> list[str]:
         return [v.name for v in self.variables.values() if v.causality in causalities and v.type == type_]

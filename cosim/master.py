@@ -18,9 +18,9 @@ the FMU's own message, and the rows computed so far are kept.
 from __future__ import annotations
 
 import ctypes
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 
@@ -60,6 +60,7 @@ class RunResult:
     status: str                 # "OK", "Discard" or "Error"
     message: str                # the FMU's sentence when status is not OK
     end_time: float             # the last time with valid values
+    parameters: dict[str, dict[str, Any]] = field(default_factory=dict)   # "plant"/"controller" -> every parameter's value
 
     def column(self, name: str) -> np.ndarray:
         return self.data[:, self.columns.index(name)]
@@ -231,9 +232,13 @@ class Simulator:
             said = source.take_messages() if source else self.plant.take_messages() + self.controller.take_messages()
             message = " ".join(said) or f"{who}: {function} returned {STATUS_NAMES[status]}"
         for fmu in (self.plant, self.controller):
-            fmu.raw["fmi2Terminate"](fmu.component)
+            terminated = fmu.raw["fmi2Terminate"](fmu.component)
+            if terminated > 1 and not status:   # a run that ended well must also terminate well
+                status, message = terminated, " ".join(fmu.take_messages()) or f"{fmu.name}: fmi2Terminate failed"
         data = record[:rows]
         end_time = float(data[-1, 0]) if rows else scenario.start_time
+        parameters = {"plant": self.plant.parameter_values(scenario.plant),
+                      "controller": self.controller.parameter_values(scenario.controller)}
         return RunResult(scenario, self.loop.columns, data, "OK" if not status else STATUS_NAMES[status],
-                         message, end_time)
+                         message, end_time, parameters)
 

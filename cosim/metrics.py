@@ -8,7 +8,6 @@ and delivered thrust and its time in saturation are added.
 """
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import asdict, dataclass, field
 
@@ -37,6 +36,8 @@ class ChannelMetrics:
     time_above_limit: float         # s with |u| > input_limit
     input_limit: float
     time_clamped: float = 0.0       # s the controller clamped u (limit_u): u != u_unsat
+    input_roughness_after: float = math.nan   # N: RMS of u's second difference over t >= after (chattering,
+                                              # blind to the smooth part of u that tracking needs)
 
 
 @dataclass
@@ -105,21 +106,18 @@ def channel_metrics(i: int, t: np.ndarray, e: np.ndarray, u: np.ndarray, after: 
         max_error_after=float(np.max(np.abs(e[late]))) if late.any() else math.nan,
         peak_input=float(np.max(np.abs(u))),
         input_variation_per_s=float(np.sum(np.abs(np.diff(u))) / duration) if duration > 0 else 0.0,
-        time_above_limit=float(np.sum(dt[above])), input_limit=limit)
+        time_above_limit=float(np.sum(dt[above])), input_limit=limit,
+        input_roughness_after=_roughness(u[late]))
 
 
-@functools.lru_cache(maxsize=None)
-def _plant_start(name: str) -> float:
-    """A plant parameter's start value from its modelDescription."""
-    from fmpy import read_model_description
-    from .fmu import fmu_path
-    md = read_model_description(str(fmu_path("QuadrotorPlant")))
-    return float(next(v.start for v in md.modelVariables if v.name == name))
+def _roughness(u: np.ndarray) -> float:
+    """RMS of the second difference: zero for a ramp, large for a sign that flips every step."""
+    return float(np.sqrt(np.mean(np.diff(u, 2) ** 2))) if len(u) > 2 else math.nan
 
 
 def _plant_parameter(result: RunResult, name: str) -> float:
-    value = result.scenario.plant.get(name)
-    return float(value) if value is not None else _plant_start(name)
+    """The value the plant ran with (the scenario's, or the FMU's own start value)."""
+    return float(result.parameters["plant"][name])
 
 
 def rotor_mode(result: RunResult) -> bool:
@@ -158,6 +156,8 @@ def _time_clamped(result: RunResult, i: int) -> float:
 
 def compute(result: RunResult) -> RunMetrics:
     cfg = result.scenario.metrics
+    if len(result.data) == 0:   # failed before its first exchange: nothing to measure
+        return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, [])
     t, e, u = result.time, errors(result), inputs(result)
     channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
                 for i in range(4)]
@@ -186,6 +186,7 @@ def table(metrics: RunMetrics) -> str:
         (f"max |e| t>={_fmt(metrics.after)} s", lambda c: f"{_fmt(c.max_error_after)} {c.unit}"),
         ("peak |u| (N)", lambda c: _fmt(c.peak_input)),
         ("TV(u)/s (N/s)", lambda c: _fmt(c.input_variation_per_s)),
+        (f"rough(u) t>={_fmt(metrics.after)} s (N)", lambda c: _fmt(c.input_roughness_after)),
         ("t above limit (s)", lambda c: f"{_fmt(c.time_above_limit)} [{_fmt(c.input_limit)} N]"),
     ]
     if any(c.time_clamped > 0 for c in metrics.channels):   # only when the controller's limits acted

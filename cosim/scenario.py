@@ -26,6 +26,7 @@ TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics
 SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
 METRICS_KEYS = {"after", "band", "input_limit"}
 OUTPUT_KEYS = {"variables"}
+RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
 
 
@@ -184,10 +185,12 @@ def _variables(source: str, table: dict[str, Any], fmus: dict[str, Path]) -> lis
     if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
         _fail(source, "[output] variables", f"must be \"all\" or a list of \"plant.NAME\"/\"controller.NAME\", not {value!r}")
     known = {f"{section}.{v.name}" for section, path in fmus.items()
-             for v in read_model_description(str(path)).modelVariables if v.type == "Real"}
+             for v in read_model_description(str(path)).modelVariables
+             if v.type == "Real" and v.causality in RECORDED}
     for name in value:
         if name not in known:
-            _fail(source, "[output] variables", f"{name!r} is not a Real variable; {_allowed(name, known)}")
+            _fail(source, "[output] variables", f"{name!r} is not a recorded variable (the Real inputs, outputs "
+                                                f"and locals of either FMU); {_allowed(name, known)}")
     return value
 
 

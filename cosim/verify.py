@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +25,16 @@ class Verification:
     report: theorem.Report
     run_status: str
     run_message: str
+    outside: list[str]          # what puts the scenario outside the theorem's model, one sentence each
+
+    @property
+    def failures(self) -> list[str]:
+        run = [] if self.run_status == "OK" else [f"the simulation ended in {self.run_status}: {self.run_message}"]
+        return self.report.failures + self.outside + run
+
+    @property
+    def holds(self) -> bool:
+        return not self.failures
 
 
 def verify_scenario(scenario: Scenario, simulator: Simulator | None = None) -> Verification:
@@ -35,17 +45,41 @@ def verify_scenario(scenario: Scenario, simulator: Simulator | None = None) -> V
     finally:
         if own:
             sim.close()
-    t, x = result.time, _plant_x(result)
+    t, x = result.time, _true_x(result)
     x_d = np.column_stack([result.column(f"controller.x_d[{i}]") for i in range(1, 5)])
     x_d_dot = np.column_stack([result.column(f"controller.x_d_dot[{i}]") for i in range(1, 5)])
-    external = scenario.controller.get("reference", 0) == 1
+    external = result.parameters["controller"]["reference"] == 1
     report = theorem.verify(scenario.plant, scenario.controller, scenario.stop_time - scenario.start_time, t, x,
                             x_d if external else None, x_d_dot if external else None)
-    return Verification(scenario, report, result.status, result.message)
+    if "Assumption 1 violated" in result.message:
+        # The plant keeps its last valid state, so the rows never show the violation: its Discard does.
+        report = replace(report, assumptions=[
+            replace(a, holds=False, note="violated during the run (the plant's Discard, below)") if a.name == "Assumption 1" else a
+            for a in report.assumptions])
+    return Verification(scenario, report, result.status, result.message, outside_the_model(result.parameters))
 
 
-def _plant_x(result: RunResult) -> np.ndarray:
-    return np.column_stack([result.column(f"plant.x[{i}]") for i in range(1, 5)])
+def outside_the_model(parameters: dict[str, dict]) -> list[str]:
+    """The additions beyond the paper that the theorem does not cover (its bounds would not hold)."""
+    p, c = parameters["plant"], parameters["controller"]
+    out = []
+    if p.get("actuator", 0) == 1:
+        out.append("rotor actuators (saturation, lag, effectiveness) are not the input model of (1) and (10).")
+    if any(v > 0 for k, v in p.items() if k.startswith(("sigma_x[", "sigma_xdot["))):
+        out.append("sensor noise: the law (16) and the proof assume exact measurements of x and xdot.")
+    if any(v != 0 for k, v in p.items() if k.startswith("gust_step_amp[")):
+        out.append("step gusts: d(t) jumps, so its derivative is unbounded and Assumption 2 fails.")
+    if any(v != 0 for k, v in p.items() if k.startswith("gust_cos_amp[")):
+        out.append("1-cos gusts are not included in zeta_Nd and zeta_Nddot: (19) is not established with them.")
+    if c.get("limit_u", False):
+        out.append("input limits: the law (16) has none; a clamped u is not the law the proof analyses.")
+    return out
+
+
+def _true_x(result: RunResult) -> np.ndarray:
+    """The plant's true state (x_true when sensor noise can differ from x)."""
+    names = [f"plant.x_true[{i}]" if f"plant.x_true[{i}]" in result.columns else f"plant.x[{i}]" for i in range(1, 5)]
+    return np.column_stack([result.column(n) for n in names])
 
 
 def _num(x: float | None) -> str:
@@ -77,16 +111,18 @@ def table(v: Verification) -> str:
     for a in r.assumptions:
         lines.append(f"  {a.name}: {'holds' if a.holds else 'FAILS'}: {a.note}")
     lines.append(f"  simulation: {v.run_status}" + (f": {v.run_message}" if v.run_message else ""))
+    lines += [f"  outside the theorem's model: {sentence}" for sentence in v.outside]
     lines.append(f"  note: {r.note}")
     failed = [c.channel for c in r.beta if not c.holds]
-    others = [f for f in r.failures if not f.startswith("(19)")]
-    lines.append("verdict: every condition holds" if r.holds else
+    others = [f for f in v.failures if not f.startswith("(19)")]
+    lines.append("verdict: every condition holds" if v.holds else
                  "verdict: FAILS: " + " ".join(([f"(19) does not hold in {', '.join(failed)}."] if failed else []) + others))
     return "\n".join(lines)
 
 
 def write_json(v: Verification, path: Path) -> None:
     data = {"scenario": v.scenario.name, "source": v.scenario.source, "simulation_status": v.run_status,
-            "simulation_message": v.run_message, **v.report.to_dict()}
+            "simulation_message": v.run_message, **v.report.to_dict(),
+            "outside_the_model": v.outside, "holds": v.holds, "failures": v.failures}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(_json_safe(data), indent=2) + "\n", encoding="utf-8")

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -24,11 +25,16 @@ def fmus():
     ensure_fmus()
 
 
-def test_help_explains_every_command():
-    out = cosim("--help")
-    assert out.returncode == 0 and "run" in out.stdout
-    out = cosim("run", "--help")
-    assert out.returncode == 0 and "--set" in out.stdout and "--out" in out.stdout
+@pytest.mark.parametrize("command,options", [
+    ("run", ["--set", "--out", "--no-plots", "--quiet"]),
+    ("verify", ["--set", "--out"]),
+    ("campaign", ["--workers", "--scheduler", "--resume"]),
+])
+def test_help_explains_every_command(command, options):
+    top = cosim("--help")
+    assert top.returncode == 0 and command in top.stdout
+    out = cosim(command, "--help")
+    assert out.returncode == 0 and all(option in out.stdout for option in options), out.stdout
 
 
 def test_run_writes_trajectory_metrics_and_figures(tmp_path: Path):
@@ -69,7 +75,8 @@ BAD = [
     ("[simulation]\nstep = 0.3\nstop_time = 1.0", "[simulation] step", "must divide"),
     ("[simulation]\nstop_time = -1.0", "[simulation] stop_time", "after start_time"),
     ("[metrics]\nband = [1, 2]", "[metrics] band", "list of 4"),
-    ('[output]\nvariables = ["plant.nope"]', "[output] variables", "not a Real variable"),
+    ('[output]\nvariables = ["plant.nope"]', "[output] variables", "not a recorded variable"),
+    ('[output]\nvariables = ["plant.m"]', "[output] variables", "not a recorded variable"),
     ("[plant\nm = 1", "bad.toml", "not valid TOML"),
 ]
 
@@ -112,7 +119,19 @@ def test_discard_ends_the_run_with_the_plants_message_and_a_partial_trajectory(t
     names, data = read_trajectory(tmp_path / "trajectory.csv")
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert metrics["status"] == "Discard" and "phi" in metrics["message"]
-    assert 1 < len(data) < 40001
-    assert data[-1, 0] == pytest.approx(metrics["end_time"])
+    # Exactly the rows up to the plant's last valid state: one per 1 ms step from t = 0.
+    last_valid = float(re.search(r"the plant stops at t = ([0-9.]+) s", metrics["message"]).group(1))
+    assert data[-1, 0] == pytest.approx(last_valid, abs=1e-12) == pytest.approx(metrics["end_time"])
+    assert len(data) == round(last_valid / 1e-3) + 1
     phi = data[:, names.index("plant.x[2]")]
     assert np.all(np.abs(phi) < np.pi / 2)   # what was kept is the model's valid part
+
+
+@pytest.mark.parametrize("args,expected", [
+    (["--workers", "0"], "--workers 0: a local cluster needs at least 1 worker"),
+    (["--resume", "--overwrite"], "--resume and --overwrite contradict each other"),
+])
+def test_campaign_options_that_cannot_work_are_refused_before_anything_is_written(tmp_path: Path, args, expected):
+    out = cosim("campaign", str(SCENARIOS / "campaigns" / "robustness-b.toml"), "--out", str(tmp_path / "c"), *args)
+    assert out.returncode == 2 and expected in out.stderr
+    assert not (tmp_path / "c").exists()

@@ -51,6 +51,8 @@ def test_torque_inputs_bounded_and_noise_makes_them_chatter(paper, noise_free):
     for noisy, clean in zip(paper.channels[1:], noise_free.channels[1:]):
         assert noisy.peak_input < 1.0 and clean.peak_input < 1.0
         assert noisy.input_variation_per_s > clean.input_variation_per_s, noisy.channel
+        # the high-frequency part: several times larger with the noise (measured 4-6x)
+        assert noisy.input_roughness_after > 3.0 * clean.input_roughness_after, noisy.channel
 
 
 def test_noise_free_errors_after_20_s_below_a_thousandth_of_initial(noise_free):

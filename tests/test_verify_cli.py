@@ -53,3 +53,29 @@ def test_bad_input_exits_2(tmp_path: Path):
     out = verify(str(SCENARIOS / "paper.toml"), "--set", "plant.bx=1", "--out", str(tmp_path))
     assert out.returncode == 2 and "[plant] bx" in out.stderr
     assert not (tmp_path / "verify.json").exists()
+
+
+def test_a_run_that_leaves_assumption_1_fails_the_verdict(tmp_path: Path):
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "controller.k1=[1,30000,3,3]",
+                 "--out", str(tmp_path))
+    assert out.returncode == 1
+    assert "Assumption 1: FAILS" in out.stdout and "simulation: Discard" in out.stdout
+    report = json.loads((tmp_path / "verify.json").read_text())
+    assert report["holds"] is False and report["simulation_status"] == "Discard"
+    assert any("ended in Discard" in f for f in report["failures"])
+
+
+@pytest.mark.parametrize("override,sentence", [
+    ("plant.gust_step_amp[2]=1.0", "step gusts"),
+    ("plant.gust_cos_amp[2]=1.0", "1-cos gusts"),
+    ("plant.sigma_x[2]=0.001", "sensor noise"),
+    ("controller.limit_u=true", "input limits"),
+])
+def test_additions_beyond_the_paper_are_outside_the_theorem(tmp_path: Path, override, sentence):
+    args = ["--set", "simulation.stop_time=2.0", "--set", override]
+    if "gust" in override:
+        args += ["--set", "plant.gust_step_start[2]=1.0", "--set", "plant.gust_step_duration[2]=0.5",
+                 "--set", "plant.gust_cos_start[2]=1.0", "--set", "plant.gust_cos_duration[2]=0.5"]
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), *args, "--out", str(tmp_path))
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert f"outside the theorem's model: {sentence}" in out.stdout
