@@ -37,10 +37,10 @@ C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
 CFLAGS = ["-std=c11", "-O2", "-fPIC", "-shared", "-fvisibility=hidden", "-ffp-contract=off",
           "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wshadow", "-Wstrict-prototypes",
           "-Wmissing-prototypes", "-Wconversion", "-Wno-sign-conversion"]
-SANITIZE_FLAGS = ["-fsanitize=address,undefined", "-fno-sanitize-recover=undefined",
+SANITIZE_FLAGS = ["-fsanitize=address,undefined,float-cast-overflow", "-fno-sanitize-recover=undefined",
                   "-fno-omit-frame-pointer", "-g", "-O1"]
 ALLOWED = {  # causality -> variabilities it may have
-    "parameter": {"fixed", "tunable"},
+    "parameter": {"fixed"},   # tunable would need re-checking and re-deriving state mid-run: not supported
     "input": {"continuous", "discrete"},
     "output": {"continuous", "discrete"},
     "local": {"continuous", "discrete"},
@@ -196,33 +196,36 @@ def check_model_structure(iface: Interface) -> None:
     by_index = {v.index: v for v in iface.variables}
     outputs = [v.index for v in iface.variables if v.causality == "output"]
 
-    def unknowns(section: str) -> list[tuple[int, list[int]]]:
+    def unknowns(section: str) -> list[tuple[int, str | None]]:
         rows = []
         for u in iface.root.iterfind(f"ModelStructure/{section}/Unknown"):
             index = int(u.get("index", "0"))
-            deps = [int(d) for d in (u.get("dependencies") or "").split()]
             if index not in by_index:
                 fail(path, f"ModelStructure/{section}: index {index} is not a variable")
-            for d in deps:
-                if d not in by_index or by_index[d].causality != "input":
-                    fail(path, f"ModelStructure/{section}: {by_index[index].name} depends on index {d}, "
-                               f"which is not an input")
-            if u.get("dependencies") is None:
-                fail(path, f"ModelStructure/{section}: {by_index[index].name} must declare its dependencies")
-            rows.append((index, deps))
+            rows.append((index, u.get("dependencies")))
         return rows
 
+    # At communication points an output depends on inputs only (its own
+    # states aside): declared, so that importers see which loops are algebraic.
     listed = unknowns("Outputs")
     if [i for i, _ in listed] != outputs:
         names = [by_index[i].name for i in outputs]
         fail(path, f"ModelStructure/Outputs must list every output in document order: {names}")
-    initial = dict(unknowns("InitialUnknowns"))
     for index, deps in listed:
-        if initial.get(index) != deps:
-            fail(path, f"ModelStructure/InitialUnknowns: {by_index[index].name} must be listed with the "
-                       f"dependencies it has in Outputs")
-    if set(initial) != set(outputs):
+        if deps is None:
+            fail(path, f"ModelStructure/Outputs: {by_index[index].name} must declare its dependencies")
+        for d in (int(x) for x in deps.split()):
+            if d not in by_index or by_index[d].causality != "input":
+                fail(path, f"ModelStructure/Outputs: {by_index[index].name} depends on index {d}, which is not an input")
+    # At initialisation the outputs also depend on the parameters (initial="exact"):
+    # no dependencies attribute, which FMI reads as "depends on all knowns".
+    initial = unknowns("InitialUnknowns")
+    if sorted(i for i, _ in initial) != outputs:
         fail(path, "ModelStructure/InitialUnknowns must list exactly the outputs")
+    for index, deps in initial:
+        if deps is not None:
+            fail(path, f"ModelStructure/InitialUnknowns: {by_index[index].name} must not declare dependencies: at "
+                       f"initialisation it depends on parameters too, which omitting the attribute says")
 
 
 # ------------------------------------------------------------------ code generation
@@ -243,7 +246,7 @@ def c_member(v: Variable) -> str:
     return v.base + "".join(f"[{i - 1}]" for i in v.indices)
 
 
-def generate_header(iface: Interface) -> str:
+def generate_header(iface: Interface, layout: str) -> str:
     fields = []
     for base, (vtype, dims) in iface.arrays.items():
         fields.append(f"    {C_TYPES[vtype]} {base}{''.join(f'[{d}]' for d in dims)};")
@@ -254,6 +257,9 @@ def generate_header(iface: Interface) -> str:
 #define MODEL_IDENTIFIER "{iface.model}"
 #define MODEL_GUID "{iface.guid}"
 #define N_VARIABLES {len(iface.variables)}
+// A hash of every source of this binary: a serialised FMU state is accepted
+// only by a binary built from the same sources (the same ModelData layout).
+#define MODEL_LAYOUT "{layout}"
 
 // Every FMI variable of {iface.model}, in the order of the modelDescription.
 typedef struct {{
@@ -262,6 +268,9 @@ typedef struct {{
 
 // The row of value reference vr, NULL if there is none.
 const VariableInfo *findVariable(fmi2ValueReference vr);
+
+// Row k of the table, 0 <= k < N_VARIABLES.
+const VariableInfo *variableAt(size_t k);
 
 // The start values of the modelDescription.
 void setStartValues(ModelVariables *v);
@@ -307,6 +316,10 @@ static const VariableInfo VARIABLES[N_VARIABLES] = {{
 }};
 
 {find}
+
+const VariableInfo *variableAt(size_t k) {{
+    return k < N_VARIABLES ? &VARIABLES[k] : NULL;
+}}
 
 void setStartValues(ModelVariables *v) {{
     memset(v, 0, sizeof *v);
@@ -364,13 +377,15 @@ def fmi_headers() -> Path:
 def stage_sources(iface: Interface, stage: Path) -> list[str]:
     """Copy every source the FMU carries into one flat folder; return its C files."""
     stage.mkdir(parents=True)
-    (stage / "model_vars.h").write_text(generate_header(iface))
-    (stage / "model_vars.c").write_text(generate_source(iface))
+    layout = hashlib.sha256(iface.text.encode())
     for folder in (ROOT / "fmu" / "common", ROOT / "fmu" / MODELS[iface.model]):
         for source in sorted(folder.glob("*.[ch]")):
             if (stage / source.name).exists():
                 fail(source, f"two source files are named {source.name}; the FMU's sources/ is flat")
             shutil.copy(source, stage / source.name)
+            layout.update(source.name.encode() + source.read_bytes())
+    (stage / "model_vars.h").write_text(generate_header(iface, layout.hexdigest()[:32]))
+    (stage / "model_vars.c").write_text(generate_source(iface))
     for header in ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h"):
         shutil.copy(fmi_headers() / header, stage / header)
     return sorted(p.name for p in stage.glob("*.c"))

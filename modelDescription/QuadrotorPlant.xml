@@ -760,14 +760,14 @@
       <Unknown index="62" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -603,10 +603,10 @@
       <Unknown index="68" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="65" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
-      <Unknown index="66" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
-      <Unknown index="67" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
-      <Unknown index="68" dependencies="49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -194,7 +194,7 @@ def test_hover_thrust_is_split_evenly_and_mapped_back(fmus, new):
     (PLANT, {"eta[4]": -0.1}, "Parameter eta[4] = -0.1 is not allowed: it must be in [0, 1]."),
     (PLANT, {"fail_eta": 1.5}, "Parameter fail_eta = 1.5 is not allowed: it must be in [0, 1]."),
     (PLANT, {"c_yaw": 0.0}, "Parameter c_yaw = 0 m is not physical: it must be > 0."),
-    (PLANT, {"T_n": 0.0}, "Parameter T_n = 0 s is not physical: it must be > 0."),
+    (PLANT, {"T_n": 0.0}, "Parameter T_n = 0 s is not allowed: it must be >= 1e-09 s."),
     (CONTROLLER, named("u_min", [200.0, 0, 0, 0]),
      "Parameters u_min[1] = 200 N and u_max[1] = 152 N are not allowed: u_min must be <= u_max."),
 ])

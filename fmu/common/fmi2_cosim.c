@@ -122,14 +122,23 @@ typedef struct {
 
 // The serialised FMU state: this header, then the Snapshot's bytes.
 #define STATE_MAGIC   "QRISEFMU"
-#define STATE_VERSION 1u
+#define STATE_VERSION 2u
 typedef struct {
     char magic[8];
     uint32_t version;
     uint32_t headerSize;
     char guid[48];
+    char layout[40];            // MODEL_LAYOUT: the sources this binary was built from
     uint64_t snapshotSize;
 } StateHeader;
+
+// An fmi2FMUstate in memory: tagged, so that a state of another FMU (or any
+// other pointer) handed to fmi2SetFMUstate is refused, not read past its end.
+typedef struct {
+    char magic[8];
+    char guid[48];
+    Snapshot s;
+} FmuState;
 
 // Entry-point prologue: a NULL instance cannot even log; a call in a state
 // the function does not allow is an error that names both.
@@ -291,7 +300,8 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     ENTER("fmi2ExitInitializationMode", InitializationMode);
     LOG_CALL(inst, "fmi2ExitInitializationMode()");
-    // A rejected parameter leaves the instance in initialization mode, to be corrected.
+    // A rejected parameter is fmi2Error and the instance stays in initialization mode: FMI 2.0
+    // then asks for reset or free, and this FMU also accepts corrected values and a new exit.
     if (modelCheckParameters(&inst->s.data, &inst->log) != fmi2OK) return fmi2Error;
     modelInitialize(&inst->s.data);
     inst->s.machineState = StepComplete;
@@ -488,26 +498,57 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 // ---------------------------------------------------------------- FMU state
 
+static void tagState(FmuState *state) {
+    memset(state->magic, 0, sizeof state->magic + sizeof state->guid);
+    memcpy(state->magic, STATE_MAGIC, sizeof state->magic);
+    strncpy(state->guid, MODEL_GUID, sizeof state->guid - 1);
+}
+
+// A state this FMU's fmi2GetFMUstate or fmi2DeSerializeFMUstate made, or NULL with a sentence.
+static FmuState *ownState(Instance *inst, const char *function, fmi2FMUstate FMUstate) {
+    FmuState *state = (FmuState *)FMUstate;
+    FmuState expected;
+    if (isNull(inst, function, FMUstate, "FMUstate")) return NULL;
+    tagState(&expected);
+    if (memcmp(state->magic, expected.magic, sizeof expected.magic + sizeof expected.guid) != 0) {
+        logError(&inst->log, "%s: The FMUstate was not made by %s (GUID \"%s\").", function, MODEL_IDENTIFIER, MODEL_GUID);
+        return NULL;
+    }
+    return state;
+}
+
+// *FMUstate if the caller passes one back to reuse, else a new tagged state.
+static FmuState *stateToFill(Instance *inst, const char *function, fmi2FMUstate *FMUstate) {
+    FmuState *state;
+    if (*FMUstate) return ownState(inst, function, *FMUstate);
+    state = (FmuState *)inst->callbacks.allocateMemory(1, sizeof(FmuState));
+    if (!state) {
+        logError(&inst->log, "%s: Out of memory.", function);
+        return NULL;
+    }
+    tagState(state);
+    *FMUstate = state;
+    return state;
+}
+
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
+    FmuState *state;
     ENTER("fmi2GetFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2GetFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2GetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
-    if (!*FMUstate) {
-        *FMUstate = inst->callbacks.allocateMemory(1, sizeof(Snapshot));
-        if (!*FMUstate) {
-            logError(&inst->log, "fmi2GetFMUstate: Out of memory.");
-            return fmi2Error;
-        }
-    }
-    memcpy(*FMUstate, &inst->s, sizeof(Snapshot));
+    state = stateToFill(inst, "fmi2GetFMUstate", FMUstate);
+    if (!state) return fmi2Error;
+    state->s = inst->s;
     return fmi2OK;
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
+    const FmuState *state;
     ENTER("fmi2SetFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2SetFMUstate(FMUstate=%p)", FMUstate);
-    if (isNull(inst, "fmi2SetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
-    memcpy(&inst->s, FMUstate, sizeof(Snapshot));
+    state = ownState(inst, "fmi2SetFMUstate", FMUstate);
+    if (!state) return fmi2Error;
+    inst->s = state->s;
     return fmi2OK;
 }
 
@@ -515,6 +556,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
     ENTER("fmi2FreeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2FreeFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2FreeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
+    if (*FMUstate && !ownState(inst, "fmi2FreeFMUstate", *FMUstate)) return fmi2Error;
     if (*FMUstate) inst->callbacks.freeMemory(*FMUstate);
     *FMUstate = NULL;
     return fmi2OK;
@@ -523,7 +565,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size) {
     ENTER("fmi2SerializedFMUstateSize", ANY_STATE);
     LOG_CALL(inst, "fmi2SerializedFMUstateSize(FMUstate=%p)", FMUstate);
-    if (isNull(inst, "fmi2SerializedFMUstateSize", FMUstate, "FMUstate") ||
+    if (!ownState(inst, "fmi2SerializedFMUstateSize", FMUstate) ||
         isNull(inst, "fmi2SerializedFMUstateSize", size, "size")) return fmi2Error;
     *size = sizeof(StateHeader) + sizeof(Snapshot);
     return fmi2OK;
@@ -535,15 +577,17 @@ static void fillHeader(StateHeader *header) {
     header->version = STATE_VERSION;
     header->headerSize = (uint32_t)sizeof(StateHeader);
     strncpy(header->guid, MODEL_GUID, sizeof header->guid - 1);
+    strncpy(header->layout, MODEL_LAYOUT, sizeof header->layout - 1);
     header->snapshotSize = (uint64_t)sizeof(Snapshot);
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
     StateHeader header;
+    const FmuState *state;
     ENTER("fmi2SerializeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2SerializeFMUstate(FMUstate=%p, size=%lu)", FMUstate, (unsigned long)size);
-    if (isNull(inst, "fmi2SerializeFMUstate", FMUstate, "FMUstate") ||
-        isNull(inst, "fmi2SerializeFMUstate", serializedState, "serializedState")) return fmi2Error;
+    state = ownState(inst, "fmi2SerializeFMUstate", FMUstate);
+    if (!state || isNull(inst, "fmi2SerializeFMUstate", serializedState, "serializedState")) return fmi2Error;
     if (size < sizeof header + sizeof(Snapshot)) {
         logError(&inst->log, "fmi2SerializeFMUstate: The buffer of %lu bytes is smaller than the %lu bytes of the state.",
                  (unsigned long)size, (unsigned long)(sizeof header + sizeof(Snapshot)));
@@ -551,7 +595,7 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byt
     }
     fillHeader(&header);
     memcpy(serializedState, &header, sizeof header);
-    memcpy(serializedState + sizeof header, FMUstate, sizeof(Snapshot));
+    memcpy(serializedState + sizeof header, &state->s, sizeof(Snapshot));
     return fmi2OK;
 }
 
@@ -571,15 +615,26 @@ static int validImage(Instance *inst, const fmi2Byte serializedState[], size_t s
                  fn, STATE_MAGIC);
         return 0;
     }
-    if (header.version != expected.version || header.headerSize != expected.headerSize) {
+    if (header.version != expected.version) {
         logError(&inst->log, "%s: The serialized state has format version %u, this FMU reads version %u.",
                  fn, (unsigned)header.version, (unsigned)expected.version);
+        return 0;
+    }
+    if (header.headerSize != expected.headerSize) {
+        logError(&inst->log, "%s: The serialized state's header has %u bytes, version %u's has %u: it is corrupt.",
+                 fn, (unsigned)header.headerSize, (unsigned)expected.version, (unsigned)expected.headerSize);
         return 0;
     }
     if (memcmp(header.guid, expected.guid, sizeof header.guid) != 0) {
         header.guid[sizeof header.guid - 1] = '\0';
         logError(&inst->log, "%s: The serialized state belongs to the FMU with GUID \"%s\", not to %s (GUID \"%s\").",
                  fn, header.guid, MODEL_IDENTIFIER, MODEL_GUID);
+        return 0;
+    }
+    if (memcmp(header.layout, expected.layout, sizeof header.layout) != 0) {
+        header.layout[sizeof header.layout - 1] = '\0';
+        logError(&inst->log, "%s: The serialized state comes from a %s built from other sources (layout %s, this "
+                 "binary's is %s).", fn, MODEL_IDENTIFIER, header.layout, MODEL_LAYOUT);
         return 0;
     }
     if (header.snapshotSize != expected.snapshotSize || size != sizeof header + sizeof(Snapshot)) {
@@ -590,19 +645,56 @@ static int validImage(Instance *inst, const fmi2Byte serializedState[], size_t s
     return 1;
 }
 
-static int validSnapshot(Instance *inst, const Snapshot *s) {
+static int validFlags(Instance *inst, const Snapshot *s) {
+    const char *fn = "fmi2DeSerializeFMUstate";
     switch (s->machineState) {
     case Instantiated: case InitializationMode: case StepComplete: case StepFailed: case Terminated:
-        return 1;
+        break;
     default:
-        logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt: unknown machine state %d.",
-                 s->machineState);
+        logError(&inst->log, "%s: The serialized state is corrupt: unknown machine state %d.", fn, s->machineState);
         return 0;
     }
+    if ((s->terminated != 0 && s->terminated != 1) || (s->valuesValid != 0 && s->valuesValid != 1) ||
+        !isfinite(s->data.time) || !isfinite(s->lastSuccessfulTime)) {
+        logError(&inst->log, "%s: The serialized state is corrupt: its status flags or times are not valid.", fn);
+        return 0;
+    }
+    return 1;
+}
+
+// Every Real parameter and input finite and in its range, as fmi2SetReal would have required.
+static int validVariables(Instance *inst, Snapshot *s) {
+    size_t k;
+    for (k = 0; k < N_VARIABLES; k++) {
+        const VariableInfo *info = variableAt(k);
+        double value;
+        if (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL) continue;
+        value = info->type == TYPE_REAL ? *(const double *)((const char *)&s->data.var + info->offset)
+                                        : (double)*(const fmi2Integer *)((const char *)&s->data.var + info->offset);
+        if (!isfinite(value) || value < info->min || value > info->max) {
+            logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt: %s = %g is not finite "
+                     "or outside [%g, %g].", info->name, value, info->min, info->max);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+// Parameters and internal state as a running instance of this model can have them.
+static int validSnapshot(Instance *inst, Snapshot *s) {
+    if (!validFlags(inst, s) || !validVariables(inst, s)) return 0;
+    if (s->machineState & (StepComplete | StepFailed | Terminated)) {
+        if (modelCheckParameters(&s->data, &inst->log) != fmi2OK || modelCheckState(&s->data, &inst->log) != fmi2OK) {
+            logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt (see above).");
+            return 0;
+        }
+    }
+    return 1;
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *FMUstate) {
     Snapshot snapshot;
+    FmuState *state;
     ENTER("fmi2DeSerializeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2DeSerializeFMUstate(size=%lu)", (unsigned long)size);
     if (isNull(inst, "fmi2DeSerializeFMUstate", serializedState, "serializedState") ||
@@ -610,14 +702,9 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
     if (!validImage(inst, serializedState, size)) return fmi2Error;
     memcpy(&snapshot, serializedState + sizeof(StateHeader), sizeof snapshot);
     if (!validSnapshot(inst, &snapshot)) return fmi2Error;
-    if (!*FMUstate) {
-        *FMUstate = inst->callbacks.allocateMemory(1, sizeof(Snapshot));
-        if (!*FMUstate) {
-            logError(&inst->log, "fmi2DeSerializeFMUstate: Out of memory.");
-            return fmi2Error;
-        }
-    }
-    memcpy(*FMUstate, &snapshot, sizeof snapshot);
+    state = stateToFill(inst, "fmi2DeSerializeFMUstate", FMUstate);
+    if (!state) return fmi2Error;
+    state->s = snapshot;
     return fmi2OK;
 }
 
@@ -659,12 +746,19 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 // Internal steps on the grid t0 + k h, ending exactly at t0 + H; a step is cut
 // short at a model event so that no RK4 step integrates across a jump.
+#define MAX_INTERNAL_STEPS 1e8   // per doStep: past this a step is an error, not an endless loop
+
 static fmi2Status integrate(Instance *inst, double t0, double H) {
     ModelData *md = &inst->s.data;
     const double h = modelInternalStep(md);
     const double tEnd = t0 + H;
     const double slack = 1e-9 * h;    // closer than this to a grid point is on it
     long k = 0;
+    if (!(H / h <= MAX_INTERNAL_STEPS)) {
+        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g s would take %g internal steps of h_int = %g s; "
+                 "at most %g are allowed.", H, H / h, h, MAX_INTERNAL_STEPS);
+        return fmi2Error;
+    }
     while (md->time < tEnd) {
         double target = t0 + (double)(k + 1) * h;
         double event = modelNextEventTime(md);
@@ -672,6 +766,10 @@ static fmi2Status integrate(Instance *inst, double t0, double H) {
         if (target > tEnd - slack) target = tEnd;
         if (event < target - slack) target = event;
         else k++;
+        if (!(target > md->time)) {   // a model event that does not advance would loop for ever
+            logError(&inst->log, "fmi2DoStep: no progress at t = %.17g s (next event at %.17g s).", md->time, event);
+            return fmi2Error;
+        }
         status = modelStep(md, target - md->time, &inst->log);
         if (status != fmi2OK) return status;
         md->time = target;
@@ -724,9 +822,9 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *va
     ENTER("fmi2GetStatus", MASK_STATUS);
     LOG_CALL(inst, "fmi2GetStatus(s=%d)", (int)s);
     (void)value;
-    logError(&inst->log, "fmi2GetStatus: Status kind %d is not available: %s runs doStep synchronously.",
-             (int)s, MODEL_IDENTIFIER);
-    return fmi2Error;
+    logDiscard(&inst->log, "fmi2GetStatus: Status kind %d is not available: %s runs doStep synchronously.",
+               (int)s, MODEL_IDENTIFIER);
+    return fmi2Discard;
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
@@ -734,8 +832,8 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *
     LOG_CALL(inst, "fmi2GetRealStatus(s=%d)", (int)s);
     if (isNull(inst, "fmi2GetRealStatus", value, "value")) return fmi2Error;
     if (s != fmi2LastSuccessfulTime) {
-        logError(&inst->log, "fmi2GetRealStatus: Status kind %d is not a Real status; use fmi2LastSuccessfulTime.", (int)s);
-        return fmi2Error;
+        logDiscard(&inst->log, "fmi2GetRealStatus: Status kind %d is not a Real status; use fmi2LastSuccessfulTime.", (int)s);
+        return fmi2Discard;
     }
     *value = inst->s.lastSuccessfulTime;
     return fmi2OK;
@@ -745,8 +843,8 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Int
     ENTER("fmi2GetIntegerStatus", MASK_STATUS);
     LOG_CALL(inst, "fmi2GetIntegerStatus(s=%d)", (int)s);
     (void)value;
-    logError(&inst->log, "fmi2GetIntegerStatus: Status kind %d is not an Integer status of %s.", (int)s, MODEL_IDENTIFIER);
-    return fmi2Error;
+    logDiscard(&inst->log, "fmi2GetIntegerStatus: Status kind %d is not an Integer status of %s.", (int)s, MODEL_IDENTIFIER);
+    return fmi2Discard;
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) {
@@ -754,8 +852,8 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
     LOG_CALL(inst, "fmi2GetBooleanStatus(s=%d)", (int)s);
     if (isNull(inst, "fmi2GetBooleanStatus", value, "value")) return fmi2Error;
     if (s != fmi2Terminated) {
-        logError(&inst->log, "fmi2GetBooleanStatus: Status kind %d is not a Boolean status; use fmi2Terminated.", (int)s);
-        return fmi2Error;
+        logDiscard(&inst->log, "fmi2GetBooleanStatus: Status kind %d is not a Boolean status; use fmi2Terminated.", (int)s);
+        return fmi2Discard;
     }
     *value = inst->s.terminated ? fmi2True : fmi2False;
     return fmi2OK;
@@ -765,6 +863,6 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2Stri
     ENTER("fmi2GetStringStatus", MASK_STATUS);
     LOG_CALL(inst, "fmi2GetStringStatus(s=%d)", (int)s);
     (void)value;
-    logError(&inst->log, "fmi2GetStringStatus: Status kind %d is not a String status of %s.", (int)s, MODEL_IDENTIFIER);
-    return fmi2Error;
+    logDiscard(&inst->log, "fmi2GetStringStatus: Status kind %d is not a String status of %s.", (int)s, MODEL_IDENTIFIER);
+    return fmi2Discard;
 }

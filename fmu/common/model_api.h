@@ -55,6 +55,10 @@ void logDiscard(const Logger *log, const char *fmt, ...)
 // Physical validity of the parameters; one sentence per fault, fmi2Error if any.
 fmi2Status modelCheckParameters(const ModelData *md, const Logger *log);
 
+// The internal state as the model can reach it (finite, in its domain): a
+// deserialised FMU state is refused otherwise. One sentence per fault.
+fmi2Status modelCheckState(const ModelData *md, const Logger *log);
+
 // Initial internal state from the parameters and current inputs (at
 // fmi2ExitInitializationMode, after modelCheckParameters passed).
 void modelInitialize(ModelData *md);

@@ -6,8 +6,10 @@
 // h_int, a doStep of any length is split) by the left rectangle rule with the
 // inputs sampled at the step's start: I += h ((k1+1) alpha2 e2 + beta sgn(e2)).
 // That is exactly what a sampled controller with a zero-order hold computes,
-// it is exact for the sgn term while e2 keeps its sign over the step, and it
-// converges to the continuous law at first order in h.
+// and it is exact for the sgn term while e2 keeps its sign over the step.
+// x and xdot are held over the whole doStep (they are inputs), so splitting it
+// into steps of h_int refines only the reference's part: the discrete law
+// converges to the continuous one as the communication step goes to 0.
 //
 // Beyond the paper (off by default): limit_u clamps u to [u_min, u_max] per
 // channel, and anti_windup keeps the integral I from running on while a
@@ -188,6 +190,18 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) nominalGain(p, go);
     for (i = 0; i < N_DOF; i++) md->state.I[i] += h * integrand(md, i, e2[i], go);
+    return fmi2OK;
+}
+
+fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
+    int i;
+    for (i = 0; i < N_DOF; i++) {
+        if (!isfinite(md->state.I[i]) || !isfinite(md->state.e2_0[i])) {
+            logError(log, "The controller's integral I[%d] = %g or e2(0)[%d] = %g is not finite.",
+                     i + 1, md->state.I[i], i + 1, md->state.e2_0[i]);
+            return fmi2Error;
+        }
+    }
     return fmi2OK;
 }
 

@@ -18,6 +18,8 @@
 #define PI 3.14159265358979323846
 #define NOISE_STREAM_DISTURBANCE 0u
 #define NOISE_STREAM_SENSOR 1u
+// Periods and steps: shorter ones would take more internal steps than a run can afford.
+#define MIN_PERIOD 1e-9
 
 static const char *const CHANNEL[N_DOF] = { "z", "phi", "theta", "psi" };
 
@@ -52,15 +54,27 @@ static int noiseOn(const ModelVariables *p) {
     return 0;
 }
 
-// Index of the noise sample held at time t; the tolerance puts a time that is a
-// multiple of T_d up to rounding on the sample that starts there.
-static int64_t noiseIndex(const ModelVariables *p, double t) {
-    return (int64_t)floor(t / p->T_d + 1e-9);
+// Index k of the sample held at t, over [k T, (k+1) T). It is settled with
+// the products k T that the event times are made of, so that a step that
+// lands on an event (up to the event slack) starts the next sample whatever
+// the rounding of t / T; a quotient alone can fall short and stall the loop.
+// A period not (yet) checked, as in initialization mode, gives sample 0.
+static int64_t sampleIndex(const ModelVariables *p, double t, double T) {
+    int64_t k;
+    int n;
+    if (!(T >= MIN_PERIOD) || !(fabs(t / T) < 4e18)) return 0;
+    k = (int64_t)floor(t / T);
+    // The quotient is off by at most one sample either way.
+    for (n = 0; n < 2 && (double)(k + 1) * T <= t + eventSlack(p); n++) k++;
+    for (n = 0; n < 2 && (double)k * T > t + eventSlack(p); n++) k--;
+    return k;
 }
+
+static int64_t noiseIndex(const ModelVariables *p, double t) { return sampleIndex(p, t, p->T_d); }
 
 static void heldNoise(const ModelVariables *p, double t, double noise[N_DOF]) {
     int i;
-    const int64_t k = noiseIndex(p, t);
+    const int64_t k = noiseOn(p) ? noiseIndex(p, t) : 0;   // T_d is unchecked while noise is off
     for (i = 0; i < N_DOF; i++) {
         noise[i] = p->sigma_d[i] > 0
             ? p->sigma_d[i] * gaussianSample((uint64_t)(int64_t)p->seed, NOISE_STREAM_DISTURBANCE, (uint32_t)i, (uint64_t)k)
@@ -190,6 +204,12 @@ static int nonNegative(const Logger *log, const char *name, double value, const 
     return 0;
 }
 
+static int period(const Logger *log, const char *name, double value) {
+    if (value >= MIN_PERIOD) return 1;
+    logError(log, "Parameter %s = %g s is not allowed: it must be >= %g s.", name, value, MIN_PERIOD);
+    return 0;
+}
+
 static int inUnitRange(const Logger *log, const char *name, double value) {
     if (value >= 0 && value <= 1) return 1;
     logError(log, "Parameter %s = %g is not allowed: it must be in [0, 1].", name, value);
@@ -203,7 +223,13 @@ static int checkBeyondPaper(const ModelVariables *p, const Logger *log) {
     ok &= positive(log, "F_max", p->F_max, "N");
     ok &= positive(log, "c_yaw", p->c_yaw, "m");
     ok &= nonNegative(log, "tau_m", p->tau_m, "s");
-    ok &= positive(log, "T_n", p->T_n, "s");
+    // RK4 on the lag dF/dt = (Fsat - F)/tau_m is stable for h_int/tau_m < 2.78: keep a margin.
+    if (p->tau_m > 0 && p->tau_m < 0.5 * p->h_int) {
+        logError(log, "Parameter tau_m = %g s is not allowed with h_int = %g s: it must be 0 or >= h_int/2 = %g s "
+                 "(the RK4 integration of the motor lag would diverge).", p->tau_m, p->h_int, 0.5 * p->h_int);
+        ok = 0;
+    }
+    ok &= period(log, "T_n", p->T_n);
     ok &= inUnitRange(log, "fail_eta", p->fail_eta);
     if (p->actuator < 0 || p->actuator > 1) {
         logError(log, "Parameter actuator = %d is not allowed: it must be 0 (ideal) or 1 (rotors).", (int)p->actuator);
@@ -238,8 +264,8 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     ok &= positive(log, "Jy", p->Jy, "kg m2");
     ok &= positive(log, "Jz", p->Jz, "kg m2");
     ok &= positive(log, "g_grav", p->g_grav, "m/s2");
-    ok &= positive(log, "h_int", p->h_int, "s");
-    ok &= positive(log, "T_d", p->T_d, "s");
+    ok &= period(log, "h_int", p->h_int);
+    ok &= period(log, "T_d", p->T_d);
     for (i = 0; i < N_DOF; i++) {
         snprintf(name, sizeof name, "b[%d]", i + 1);
         ok &= positive(log, name, p->b[i], "");
@@ -273,8 +299,9 @@ void modelInitialize(ModelData *md) {
 
 // Gaussian sensor noise of output channel `channel` (0..3 x, 4..7 xdot), held for T_n.
 static double sensorNoise(const ModelVariables *p, double sigma, int channel, double t) {
-    const int64_t k = (int64_t)floor(t / p->T_n + 1e-9);
+    int64_t k;
     if (!(sigma > 0)) return 0.0;
+    k = sampleIndex(p, t, p->T_n);
     return sigma * gaussianSample((uint64_t)(int64_t)p->seed_n, NOISE_STREAM_SENSOR, (uint32_t)channel, (uint64_t)k);
 }
 
@@ -315,6 +342,13 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     stepContext(&md->var, md->time, &ctx);
     for (i = 0; i < N_STATES; i++) X[i] = md->state.X[i];
     rk4Step(derivatives, &ctx, md->time, h, X, stateCount(&md->var));
+    for (i = 0; i < stateCount(&md->var); i++) {
+        if (!isfinite(X[i])) {
+            logDiscard(log, "The integration diverged at t = %.6f s (state %d is %g); the plant stops at t = %.6f s, "
+                       "its last valid state.", md->time + h, i + 1, X[i], md->time);
+            return fmi2Discard;
+        }
+    }
     // SPEC Assumption 1: past |phi| or |theta| = pi/2 the model is not the paper's any more.
     for (i = 1; i <= 2; i++) {
         if (!(fabs(X[i]) < PI / 2)) {
@@ -325,6 +359,23 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
         }
     }
     for (i = 0; i < N_STATES; i++) md->state.X[i] = X[i];
+    return fmi2OK;
+}
+
+fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
+    int i;
+    for (i = 0; i < N_STATES; i++) {
+        if (!isfinite(md->state.X[i])) {
+            logError(log, "The plant's state %d is %g: it must be finite.", i + 1, md->state.X[i]);
+            return fmi2Error;
+        }
+    }
+    for (i = 1; i <= 2; i++) {
+        if (!(fabs(md->state.X[i]) < PI / 2)) {
+            logError(log, "The plant's %s = %g rad violates Assumption 1 (|%s| < pi/2).", CHANNEL[i], md->state.X[i], CHANNEL[i]);
+            return fmi2Error;
+        }
+    }
     return fmi2OK;
 }
 

@@ -1,6 +1,18 @@
+#include <float.h>
 #include <math.h>
 
 #include "noise.h"
+
+// The bits are the same everywhere only if each + and * is rounded on its own:
+// no fused multiply-add, whatever flags `fmpy compile` or another build uses.
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+#if FLT_EVAL_METHOD != 0
+#error "noise.c needs double arithmetic evaluated in double (FLT_EVAL_METHOD == 0, e.g. SSE2 or NEON)"
+#endif
 
 // SplitMix64's finaliser: a bijective mix with full avalanche.
 static uint64_t mix64(uint64_t z) {
@@ -16,7 +28,7 @@ static uint64_t hashKey(uint64_t seed, uint32_t stream, uint32_t channel, uint64
     return mix64(h ^ draw);
 }
 
-// Uniform on (-1, 1) from the top 53 bits.
+// Uniform on [-1, 1) from the top 53 bits (-1 is harmless: the polar method rejects r2 >= 1).
 static double uniformSymmetric(uint64_t bits) {
     return (double)(bits >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }

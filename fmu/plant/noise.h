@@ -1,8 +1,9 @@
 // Deterministic Gaussian numbers for the disturbance: a counter-based
 // generator (no stream state to carry, so FMU states, resets and step sizes
 // never change a sample) built only from integer arithmetic, +, *, / and
-// sqrt, all exactly rounded in IEEE 754: a seed gives the same bits on every
-// machine, whatever its libm.
+// sqrt, all exactly rounded in IEEE 754, and frexp, which is exact: a seed gives
+// the same noise samples, bit for bit, on every machine, whatever its libm.
+// (A whole run also uses libm's sin and cos, so its last bits may differ.)
 #ifndef NOISE_H
 #define NOISE_H
 
@@ -11,7 +12,8 @@
 // Standard normal sample number `index` of channel `channel` of stream `stream`.
 double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index);
 
-// Natural logarithm from frexp, a series and exactly rounded operations only.
+// Natural logarithm of x in (0, 1] (the polar method's r2) from frexp, which is
+// exact, a series and exactly rounded operations only; no libm log.
 double deterministicLog(double x);
 
 #endif
