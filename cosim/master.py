@@ -201,21 +201,24 @@ class Simulator:
 
     def prepare(self, scenario: Scenario) -> None:
         """Reset, parameterise and initialise both FMUs; an FMU's refusal is a ScenarioError."""
-        for section, fmu in (("plant", self.plant), ("controller", self.controller)):
-            if not self._fresh:
+        pair = (("plant", self.plant), ("controller", self.controller))
+        if not self._fresh:   # whatever the last run left (a refusal mid-initialisation too)
+            for _, fmu in pair:
                 fmu.reset()
-            fmu.enter_initialization(scenario.start_time, scenario.stop_time)
-            try:
-                fmu.set_values(scenario.parameters(section))
-            except FMUError as error:
-                raise ScenarioError(f"{scenario.source}: [{section}] {' '.join(error.messages)}") from None
         self._fresh = False
+        for section, fmu in pair:
+            fmu.enter_initialization(scenario.start_time, scenario.stop_time)
+            self._as_scenario_error(scenario, section, fmu.set_values, scenario.parameters(section))
         self.loop.exchange_initial()
-        for section, fmu in (("plant", self.plant), ("controller", self.controller)):
-            try:
-                fmu.exit_initialization()
-            except FMUError as error:
-                raise ScenarioError(f"{scenario.source}: [{section}] {' '.join(error.messages)}") from None
+        for section, fmu in pair:
+            self._as_scenario_error(scenario, section, fmu.exit_initialization)
+
+    @staticmethod
+    def _as_scenario_error(scenario: Scenario, section: str, call: Callable[..., None], *args: Any) -> None:
+        try:
+            call(*args)
+        except FMUError as error:
+            raise ScenarioError(f"{scenario.source}: [{section}] {' '.join(error.messages)}") from None
 
     def run(self, scenario: Scenario, progress: ProgressCallback | None = None) -> RunResult:
         self.prepare(scenario)

@@ -27,3 +27,13 @@ def test_messages_are_routed_per_instance_even_after_another_importer_registers(
             assert first.controller.messages == [] and second.plant.messages == []
         finally:
             other.freeInstance()
+
+
+def test_a_simulator_refused_mid_initialisation_runs_the_next_scenario():
+    ensure_fmus()
+    with Simulator() as sim:
+        for bad in ("plant.m=-1", "plant.b[2]=0", "controller.k1[1]=0"):
+            with pytest.raises(ScenarioError):
+                sim.run(scenario("paper-noise-free", "simulation.stop_time=0.5", bad))
+            good = sim.run(scenario("paper-noise-free", "simulation.stop_time=0.5"))
+            assert good.status == "OK" and len(good.data) == 501
