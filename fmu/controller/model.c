@@ -24,7 +24,6 @@
 
 #include "model_api.h"
 
-#define PI 3.14159265358979323846
 
 static void reference(const ModelVariables *p, double t, double xd[N_DOF], double xdDot[N_DOF]) {
     int i;

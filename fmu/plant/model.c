@@ -15,7 +15,6 @@
 #include "rk4.h"
 #include "rotors.h"
 
-#define PI 3.14159265358979323846
 #define NOISE_STREAM_DISTURBANCE 0u
 #define NOISE_STREAM_SENSOR 1u
 // Periods and steps: shorter ones would take more internal steps than a run can afford.
