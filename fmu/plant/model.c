@@ -163,8 +163,7 @@ static void stepContext(const ModelVariables *p, double t, StepContext *ctx) {
     else for (i = 0; i < N_ROTORS; i++) ctx->Fsat[i] = 0.0;
 }
 
-// Accelerations of Eq. (1) at state X with the inputs u held.
-// Accelerations of Eq. (1) at state X with the generalized inputs ua.
+// Accelerations of Eq. (1) at state X with the generalized inputs ua (u, or what the rotors deliver).
 static void accelerations(const ModelVariables *p, const double X[N_STATES], const double ua[N_DOF],
                           const double d[N_DOF], double a[N_DOF]) {
     const double phi = X[1], theta = X[2];
