@@ -10,18 +10,26 @@ By default a LocalCluster of `workers` processes with one thread each
 (the Simulator is one pair of FMU instances, used by one thread at a time)
 listening on 127.0.0.1 only, without a dashboard. Every run is a task
 submitted with retries; a worker that dies takes no run with it, since the
-scheduler hands its tasks to another worker. Rows go to runs.csv as they
-arrive; a task that fails even after its retries is reported as lost, is
-not written, and `resume=True` runs it again later.
+scheduler hands its tasks to another worker. A task's row is the run's
+outcome (OK, the FMUs' Discard or Error, a refused scenario); any other
+exception on a worker (no build/fmus there, MemoryError, OSError) is raised
+to Dask, which retries the task. Rows go to runs.csv as they arrive; a task
+that fails even after its retries is reported as lost, is not written, and
+`resume=True` runs it again later.
+
+The cluster is reached (or started) before the output is touched, so a
+scheduler that cannot be reached leaves no runs.csv behind; a runs.csv that
+holds no run (only its header) counts as absent.
 """
 from __future__ import annotations
 
 import time
 import tomllib
 import uuid
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import pandas as pd
 from tqdm import tqdm
@@ -104,12 +112,15 @@ def tasks(campaign: Campaign, fmu_dir: Path | None = None) -> list[Task]:
     return [Task(r.index, r.run_id, r.values, r.overrides, data, str(campaign.base), where) for r in campaign.runs]
 
 
-def _connect(workers: int, scheduler: str | None):
+CONNECT_TIMEOUT = 10.0   # s to reach a --scheduler
+
+
+def _connect(workers: int, scheduler: str | None, timeout: float = CONNECT_TIMEOUT):
     """A Client on a new loopback-only LocalCluster, or on the given scheduler."""
     from dask.distributed import Client, LocalCluster
     if scheduler:
         try:
-            client = Client(scheduler, timeout="10s")
+            client = Client(scheduler, timeout=f"{timeout}s")
             client.wait_for_workers(1, timeout=60)
         except (OSError, TimeoutError) as error:
             raise CampaignError(f"--scheduler {scheduler}: no cluster with a worker there ({error})") from None
@@ -121,38 +132,71 @@ def _connect(workers: int, scheduler: str | None):
     return Client(cluster), cluster
 
 
+@contextmanager
+def _cluster(workers: int, scheduler: str | None, timeout: float, result: CampaignResult) -> Iterator[Any]:
+    """A Client for the duration of the block; the cluster it started (if any) is closed after it."""
+    start = time.perf_counter()
+    client, cluster = _connect(workers, scheduler, timeout)
+    result.startup = time.perf_counter() - start
+    try:
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def holds_runs(csv_path: Path) -> bool:
+    """Whether runs.csv has a complete line after its header: a header alone (a campaign that
+    could not start, or lost every run) is nothing to resume or protect."""
+    if not csv_path.is_file():
+        return False
+    with csv_path.open("rb") as f:
+        return f.readline().endswith(b"\n") and f.readline().endswith(b"\n")
+
+
 def prepare_output(campaign: Campaign, out_dir: Path, resume: bool, overwrite: bool) -> set[str]:
-    """The run ids already done (resume), after refusing to mix with an output it was not told to reuse."""
+    """The run ids already done (resume), after refusing to mix with an output it was not told to reuse.
+    Changes no file but a last line cut short by a kill: start_output does, once the cluster is there."""
     csv_path = out_dir / "runs.csv"
-    if csv_path.exists() and not (resume or overwrite):
+    if holds_runs(csv_path) and not (resume or overwrite):
         raise CampaignError(f"{csv_path}: exists; pass --resume to complete it or --overwrite to start again")
-    if overwrite and not resume:
-        for name in ("runs.csv", "runs.parquet"):
-            (out_dir / name).unlink(missing_ok=True)
+    if (overwrite and not resume) or not holds_runs(csv_path):
         return set()
     return set(read_rows(csv_path, columns(campaign.parameters))["run_id"].astype(str))
+
+
+def start_output(campaign: Campaign, out_dir: Path, resume: bool, overwrite: bool) -> RowWriter:
+    """The writer of runs.csv; an output overwritten, or without a run, starts again from its header."""
+    csv_path = out_dir / "runs.csv"
+    if (overwrite and not resume) or not holds_runs(csv_path):
+        for name in ("runs.csv", "runs.parquet"):
+            (out_dir / name).unlink(missing_ok=True)
+    return RowWriter(csv_path, columns(campaign.parameters))
 
 
 def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int = 2, scheduler: str | None = None,
                  resume: bool = False, overwrite: bool = False, progress: bool = True, plots: bool = True,
                  fmu_dir: Path | None = None, retries: int = 2, on_row: RowCallback | None = None,
-                 check: bool = True) -> CampaignResult:
+                 check: bool = True, connect_timeout: float = CONNECT_TIMEOUT) -> CampaignResult:
     """Run every run not yet in out_dir/runs.csv; write runs.csv, runs.parquet, plots and summary.txt.
 
-    on_row is called with each row as it is written (progress reporting, tests); a KeyboardInterrupt
-    there or from Ctrl-C stops the campaign and keeps what finished."""
+    The cluster is reached before any file is written: a scheduler that is not there (CampaignError)
+    leaves the output as it was. on_row is called with each row as it is written (progress reporting,
+    tests); a KeyboardInterrupt there or from Ctrl-C stops the campaign and keeps what finished."""
     out_dir = Path(out_dir) if out_dir else Path("results") / "campaigns" / campaign.name
     if check:
         validate(campaign, fmu_dir)
     done = prepare_output(campaign, out_dir, resume, overwrite)
     pending = [t for t in tasks(campaign, fmu_dir) if t.run_id not in done]
     result = CampaignResult(campaign, pd.DataFrame(), out_dir, skipped=len(campaign.runs) - len(pending))
-    writer = RowWriter(out_dir / "runs.csv", columns(campaign.parameters))
-    try:
-        if pending:
-            _execute(pending, workers, scheduler, retries, writer, result, progress, on_row)
-    finally:
-        writer.close()
+    with _cluster(workers, scheduler, connect_timeout, result) if pending else nullcontext() as client:
+        writer = start_output(campaign, out_dir, resume, overwrite)
+        try:
+            if pending:
+                _execute(client, pending, retries, writer, result, progress, on_row)
+        finally:
+            writer.close()
     result.table = final_table(campaign, out_dir / "runs.csv")
     write_final(result.table, out_dir)
     (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
@@ -162,15 +206,12 @@ def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int =
     return result
 
 
-def _execute(pending: list[Task], workers: int, scheduler: str | None, retries: int, writer: RowWriter,
-             result: CampaignResult, progress: bool, on_row: RowCallback | None) -> None:
+def _execute(client: Any, pending: list[Task], retries: int, writer: RowWriter, result: CampaignResult,
+             progress: bool, on_row: RowCallback | None) -> None:
     from dask.distributed import as_completed
-    start = time.perf_counter()
-    client, cluster = _connect(workers, scheduler)
-    result.startup = time.perf_counter() - start
     futures = []
+    start = time.perf_counter()
     try:
-        start = time.perf_counter()
         token = uuid.uuid4().hex[:8]   # fresh keys: a cancelled run of an earlier call never stands in
         futures = [client.submit(execute, t, key=f"run-{t.run_id}-{token}", retries=retries, pure=False)
                    for t in pending]
@@ -198,9 +239,6 @@ def _execute(pending: list[Task], workers: int, scheduler: str | None, retries: 
     finally:
         if futures:
             client.cancel(futures)
-        client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 __all__ = ["Campaign", "CampaignError", "CampaignResult", "load_campaign", "run_campaign", "validate", "summary"]

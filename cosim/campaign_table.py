@@ -20,6 +20,7 @@ import pandas as pd
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
 from .metrics import CHANNELS
+from .text import number, table as aligned
 
 
 def _line(values: list[Any]) -> str:
@@ -107,8 +108,9 @@ def holds(table: pd.DataFrame) -> pd.Series:
     return (table["status"] == "OK") & settled
 
 
-def _fmt(x: float) -> str:
-    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.4g}"
+def _fmt(x: float | None) -> str:
+    """A table cell: NaN is pandas' empty cell, shown as nothing was measured."""
+    return number(x, nan="-")
 
 
 def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
@@ -137,9 +139,7 @@ def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
             s = ok[f"{c}.{metric}"]
             cells.append(str(int(s.isna().sum())) if how == "never" else _fmt(getattr(s, how)()) if len(s) else "-")
         body.append([label, *cells])
-    widths = [max(len(r[k]) for r in [header, *body]) for k in range(len(header))]
-    fmt = lambda r: "  ".join(x.ljust(w) if k == 0 else x.rjust(w) for k, (x, w) in enumerate(zip(r, widths)))
-    lines += [fmt(header), *(fmt(r) for r in body)]
+    lines += aligned([header, *body])
     failed = table[table["status"] != "OK"]
     if len(failed):
         lines.append(f"failed runs ({len(failed)}; first 10):")

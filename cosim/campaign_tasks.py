@@ -1,11 +1,17 @@
-"""What a Dask worker does for one campaign run: a plain dict row, never an exception.
+"""What a Dask worker does for one campaign run: a plain dict row for every outcome of the run.
 
 Each worker process (each thread, if a worker was started with several)
 builds one Simulator on its first run and reuses it, through fmi2Reset, for
 every later one: extracting and instantiating the FMUs costs more than a
 short run. The row holds the run's values, every metric of every channel,
-its status and the FMU's message, so a Discard or a refused scenario is a
-row like any other and the campaign goes on.
+its status and the FMU's message. Only the run's own outcomes are rows: a
+Discard or an Error the FMUs returned (Simulator.run's status), an FMI call
+that failed (cosim.fmu.FMUError) and a refused scenario (ScenarioError: bad
+values) are rows like any other and the campaign goes on. Anything else (no
+build/fmus on that worker, MemoryError, OSError, ...) is the worker's fault,
+not the run's: execute raises it, Dask retries the task (on another worker if
+one died), and a task that still fails is reported lost, is not written, and
+--resume runs it again.
 """
 from __future__ import annotations
 
@@ -21,9 +27,10 @@ from pathlib import Path
 from typing import Any
 
 from . import metrics as metrics_
+from .fmu import FMUError
 from .master import Simulator
 from .metrics import CHANNELS, ChannelMetrics, compute
-from .scenario import apply_overrides, parse
+from .scenario import ScenarioError, apply_overrides, parse
 
 # ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics
 # (rotor mode) as rotor1.* .. rotor4.*, NaN when the plant is not in rotor mode.
@@ -35,6 +42,10 @@ METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS) + \
 VOLATILE_COLUMNS = ("wall_time", "cpu_time", "worker")   # differ from one execution to the next
 
 _SIMULATORS: dict[tuple[str, int], Simulator] = {}
+
+# What a run itself can end in besides a RunResult: values the scenario parser or the FMUs refuse,
+# and an FMI call the FMU failed. Everything else is not the run's and is retried, never written.
+RUN_OUTCOMES: tuple[type[Exception], ...] = (ScenarioError, FMUError)
 
 
 @dataclass(frozen=True)
@@ -78,7 +89,8 @@ def cell(value: Any) -> Any:
 
 
 def execute(task: Task) -> dict[str, Any]:
-    """Run one campaign run on this process's Simulator; every outcome is a row."""
+    """Run one campaign run on this process's Simulator; the run's outcome is the row, and any other
+    exception (an infrastructure fault) propagates so that Dask retries the task instead of recording it."""
     start, cpu = time.perf_counter(), time.process_time()
     row: dict[str, Any] = {"index": task.index, "run_id": task.run_id,
                            **{k: cell(v) for k, v in task.values.items()}}
@@ -96,9 +108,12 @@ def execute(task: Task) -> dict[str, Any]:
             for name in ROTOR_FIELDS:
                 value = getattr(rotor, name)
                 metrics[f"rotor{rotor.rotor}.{name}"] = math.nan if value is None else float(value)
-    except Exception as error:  # noqa: BLE001 - a refused scenario or a fault is this run's row
+    except RUN_OUTCOMES as error:   # the run's own outcome: a row
         forget_simulator(task.fmu_dir)
         row.update(status="Error", message=str(error) or type(error).__name__, end_time=math.nan)
+    except BaseException:           # the worker's fault: Dask retries the task, no row
+        forget_simulator(task.fmu_dir)
+        raise
     row.update(metrics)
     row["wall_time"] = time.perf_counter() - start
     row["cpu_time"] = time.process_time() - cpu     # wall_time minus this: waiting for a core

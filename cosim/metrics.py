@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from .master import RunResult
+from .text import number, table as aligned
 
 CHANNELS = ("z", "phi", "theta", "psi")
 ERROR_UNITS = ("m", "deg", "deg", "deg")
@@ -167,12 +168,9 @@ def compute(result: RunResult) -> RunMetrics:
                       rotor_metrics(result))
 
 
-def _fmt(x: float | None, digits: int = 4) -> str:
-    if x is None:
-        return "never"
-    if isinstance(x, float) and math.isinf(x):
-        return "inf"
-    return f"{x:.{digits}g}"
+def _fmt(x: float | None) -> str:
+    """A metric: None is a settling time that never comes."""
+    return number(x, missing="never")
 
 
 def table(metrics: RunMetrics) -> str:
@@ -193,9 +191,9 @@ def table(metrics: RunMetrics) -> str:
         rows.append(("t u clamped (s)", lambda c: _fmt(c.time_clamped)))
     header = ["", *CHANNELS]
     body = [[label, *(f(c) for c in metrics.channels)] for label, f in rows]
-    lines = [f"scenario {metrics.scenario}", *_aligned([header, *body])]
+    lines = [f"scenario {metrics.scenario}", *aligned([header, *body])]
     if metrics.rotors:
-        lines += _aligned(_rotor_rows(metrics.rotors))
+        lines += aligned(_rotor_rows(metrics.rotors))
     status = f"status: {metrics.status}" + (f" at t = {metrics.end_time:.4f} s: {metrics.message}" if metrics.message else "")
     return "\n".join([*lines, status])
 
@@ -210,8 +208,3 @@ def _rotor_rows(rotors: list[RotorMetrics]) -> list[list[str]]:
         ("t at 0 N (s)", lambda r: _fmt(r.time_at_zero)),
     ]
     return [["", *(f"rotor {r.rotor}" for r in rotors)], *([label, *(f(r) for r in rotors)] for label, f in rows)]
-
-
-def _aligned(rows: list[list[str]]) -> list[str]:
-    widths = [max(len(r[k]) for r in rows) for k in range(len(rows[0]))]
-    return ["  ".join(x.ljust(w) if k == 0 else x.rjust(w) for k, (x, w) in enumerate(zip(r, widths))) for r in rows]

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import copy
 import difflib
+import functools
 import math
+import os
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -71,16 +73,37 @@ class ParameterInfo:
     max: float
 
 
-def interface(fmu: Path) -> dict[str, ParameterInfo]:
-    """The parameters (element names) a scenario may set on this FMU."""
-    md = read_model_description(str(fmu))
-    out = {}
-    for v in md.modelVariables:
+@dataclass(frozen=True)
+class Interface:
+    """What parse needs of one FMU's modelDescription, kept per process (see _interface)."""
+    parameters: dict[str, ParameterInfo]    # what a scenario may set, by element name
+    recorded: frozenset[str]                # the Real variables the master records
+
+
+@functools.cache
+def _interface(path: str, mtime_ns: int) -> Interface:
+    """Read one FMU's modelDescription once per process (and again only if the file changed): a
+    campaign parses a scenario per run, and a zip read + XML parse per run costs more than the check."""
+    del mtime_ns  # part of the cache key only
+    parameters, recorded = {}, set()
+    for v in read_model_description(path).modelVariables:
         if v.causality == "parameter":
             lo = float(v.min) if v.min is not None else -math.inf
             hi = float(v.max) if v.max is not None else math.inf
-            out[v.name] = ParameterInfo(v.name, v.type, lo, hi)
-    return out
+            parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi)
+        if v.type == "Real" and v.causality in RECORDED:
+            recorded.add(v.name)
+    return Interface(parameters, frozenset(recorded))
+
+
+def _read(fmu: Path) -> Interface:
+    """The cached interface, keyed by the file's mtime so that a rebuilt FMU is read again."""
+    return _interface(str(Path(fmu).resolve()), os.stat(fmu).st_mtime_ns)
+
+
+def interface(fmu: Path) -> dict[str, ParameterInfo]:
+    """The parameters (element names) a scenario may set on this FMU (a copy: the cache stays intact)."""
+    return dict(_read(fmu).parameters)
 
 
 def _fail(source: str, key: str, message: str) -> None:
@@ -184,9 +207,7 @@ def _variables(source: str, table: dict[str, Any], fmus: dict[str, Path]) -> lis
         return None
     if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
         _fail(source, "[output] variables", f"must be \"all\" or a list of \"plant.NAME\"/\"controller.NAME\", not {value!r}")
-    known = {f"{section}.{v.name}" for section, path in fmus.items()
-             for v in read_model_description(str(path)).modelVariables
-             if v.type == "Real" and v.causality in RECORDED}
+    known = {f"{section}.{name}" for section, path in fmus.items() for name in _read(path).recorded}
     for name in value:
         if name not in known:
             _fail(source, "[output] variables", f"{name!r} is not a recorded variable (the Real inputs, outputs "

@@ -7,7 +7,6 @@ them with CasADi from the same parameters the FMUs receive.
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -17,6 +16,7 @@ from . import theorem
 from .master import RunResult, Simulator
 from .results import _json_safe
 from .scenario import Scenario
+from .text import number
 
 
 @dataclass
@@ -82,18 +82,14 @@ def _true_x(result: RunResult) -> np.ndarray:
     return np.column_stack([result.column(n) for n in names])
 
 
-def _num(x: float | None) -> str:
-    return "-" if x is None else "inf" if isinstance(x, float) and math.isinf(x) else f"{x:.4g}"
-
-
 def table(v: Verification) -> str:
     r = v.report
     e = r.epsilon
     lines = [f"Theorem 1 for scenario {v.scenario.name} ({v.scenario.source})",
              f"  b = {', '.join(f'{b:g}' for b in e.b)}",
-             f"  epsilon of (11) as written (induced inf-norm, largest b_i): {_num(e.eps_norm)}  "
+             f"  epsilon of (11) as written (induced inf-norm, largest b_i): {number(e.eps_norm)}  "
              f"[{'holds' if e.norm_holds else 'fails'}]",
-             f"  epsilon the proof needs (smallest b_i):                    {_num(e.eps_proof)}  "
+             f"  epsilon the proof needs (smallest b_i):                    {number(e.eps_proof)}  "
              f"[{'holds' if e.proof_holds else 'fails'}]  <- used for (19)",
              "",
              f"  {'channel':8} {'zeta_Nd':>10} {'zeta_Nddot':>10} {'rhs (19)':>10} {'rhs (11)':>10} "
@@ -103,9 +99,9 @@ def table(v: Verification) -> str:
         if check.reason and check.reason not in reasons:
             reasons.append(check.reason)
         verdict = "holds" if check.holds else "FAILS" + (f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
-        lines.append(f"  {bound.channel:8} {_num(bound.zeta_Nd):>10} {_num(bound.zeta_Nd_dot):>10} "
-                     f"{_num(check.rhs):>10} {_num(check.rhs_norm):>10} {check.beta:>8.4g} "
-                     f"{_num(check.margin):>10}  {verdict}")
+        lines.append(f"  {bound.channel:8} {number(bound.zeta_Nd):>10} {number(bound.zeta_Nd_dot):>10} "
+                     f"{number(check.rhs):>10} {number(check.rhs_norm):>10} {check.beta:>8.4g} "
+                     f"{number(check.margin):>10}  {verdict}")
     lines += [f"  [{k + 1}] {reason}" for k, reason in enumerate(reasons)]
     lines.append("")
     for a in r.assumptions:

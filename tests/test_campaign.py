@@ -2,22 +2,31 @@
 by one, Discards kept with their message, a killed worker loses nothing, --resume redoes nothing."""
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
+import shutil
 import signal
+import socket
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from cosim.campaign import _connect, load_campaign, run_campaign
+import cosim.campaign_tasks
+import cosim.scenario
+from cosim import campaign_table, metrics, text, verify
+from cosim.campaign import _connect, load_campaign, prepare_output, run_campaign, tasks
 from cosim.campaign_spec import CampaignError
 from cosim.campaign_table import comparable
-from cosim.campaign_tasks import METRIC_COLUMNS
+from cosim.campaign_tasks import METRIC_COLUMNS, execute
+from cosim.fmu import DEFAULT_FMU_DIR, FMUError
 from cosim.master import Simulator
 from cosim.run import run_scenario
+from cosim.scenario import parse
 
 from cosim_support import ROOT, SCENARIOS, ensure_fmus
 
@@ -202,3 +211,105 @@ def test_cli_campaign_runs_on_its_own_local_cluster(small: Path, tmp_path: Path)
     assert (tmp_path / "runs.parquet").is_file() and len(pd.read_csv(tmp_path / "runs.csv")) == 24
     again = cli("--set", "simulation.stop_time=1.0", "--no-plots")
     assert again.returncode == 2 and "--resume" in again.stderr
+
+
+def quick_task(small: Path, *overrides: str, **changes) -> cosim.campaign_tasks.Task:
+    """The campaign's first run, 0.1 s long, with these overrides added (or fields changed)."""
+    task = tasks(load_campaign(small))[0]
+    return dataclasses.replace(task, overrides=(*task.overrides, "simulation.stop_time=0.1", *overrides), **changes)
+
+
+@pytest.mark.parametrize("overrides, words", [(("plant.m=-1.0",), "[plant]"), (("plant.bb=1.0",), "unknown key")])
+def test_a_refused_scenario_is_an_error_row(small: Path, overrides: tuple[str, ...], words: str):
+    row = execute(quick_task(small, *overrides))
+    assert row["status"] == "Error" and words in row["message"] and math.isnan(row["end_time"])
+
+
+def test_an_fmu_error_is_an_error_row(small: Path, monkeypatch: pytest.MonkeyPatch):
+    def fails(result):
+        raise FMUError("plant", "fmi2DoStep", 3, ["the plant refused"])
+    monkeypatch.setattr(cosim.campaign_tasks, "compute", fails)
+    row = execute(quick_task(small))
+    assert row["status"] == "Error" and "the plant refused" in row["message"]
+
+
+@pytest.mark.parametrize("fault", [MemoryError, OSError])
+def test_an_infrastructure_fault_is_raised_for_dask_to_retry(small: Path, monkeypatch: pytest.MonkeyPatch, fault):
+    def fails(result):
+        raise fault("the worker, not the run")
+    monkeypatch.setattr(cosim.campaign_tasks, "compute", fails)
+    with pytest.raises(fault):
+        execute(quick_task(small))
+    monkeypatch.undo()
+    assert execute(quick_task(small))["status"] == "OK"       # the next run starts from a fresh Simulator
+
+
+def test_a_worker_without_fmus_raises_rather_than_writing_a_row(small: Path, tmp_path: Path):
+    with pytest.raises(FileNotFoundError):
+        execute(quick_task(small, fmu_dir=str(tmp_path / "no-fmus")))
+
+
+def test_runs_lost_to_the_workers_are_not_written_and_resume_runs_them(small: Path, cluster, reference,
+                                                                      tmp_path: Path):
+    client, _ = cluster
+    campaign = load_campaign(small)
+    lost = run_campaign(campaign, tmp_path, scheduler=client.scheduler.address, progress=False, plots=False,
+                        fmu_dir=tmp_path / "no-fmus", check=False, retries=1)
+    assert sorted(lost.lost) == sorted(r.run_id for r in campaign.runs) and lost.executed == 0
+    assert "FileNotFoundError" in lost.lost_reason and len(lost.table) == 0 and "--resume" in lost.note()
+    assert prepare_output(campaign, tmp_path, resume=False, overwrite=False) == set()   # header only: absent
+    again = run_campaign(campaign, tmp_path, scheduler=client.scheduler.address, progress=False, plots=False,
+                         resume=True)
+    assert again.complete and again.executed == 24 and again.lost == []
+    pd.testing.assert_frame_equal(comparable(again.table), comparable(reference.table))
+
+
+def free_loopback_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_an_unreachable_scheduler_leaves_no_output(small: Path, tmp_path: Path):
+    out = tmp_path / "out"
+    address = f"tcp://127.0.0.1:{free_loopback_port()}"
+    with pytest.raises(CampaignError, match="no cluster"):
+        run_campaign(load_campaign(small), out, scheduler=address, progress=False, plots=False, check=False,
+                     connect_timeout=1.0)
+    assert not (out / "runs.csv").exists()
+    assert prepare_output(load_campaign(small), out, resume=False, overwrite=False) == set()
+
+
+def test_a_header_only_runs_csv_counts_as_absent(small: Path, tmp_path: Path):
+    campaign = load_campaign(small)
+    (tmp_path / "runs.csv").write_text(",".join(cosim.campaign_tasks.columns(campaign.parameters)) + "\n")
+    assert prepare_output(campaign, tmp_path, resume=False, overwrite=False) == set()
+    with (tmp_path / "runs.csv").open("a") as f:
+        f.write("0,deadbeef0000\n")                                  # one run: now it is protected
+    with pytest.raises(CampaignError, match="--resume"):
+        prepare_output(campaign, tmp_path, resume=False, overwrite=False)
+
+
+def test_one_number_format_and_one_table_aligner():
+    assert (text.number(None), text.number(None, missing="never"), text.number(math.nan)) == ("-", "never", "nan")
+    assert (text.number(math.nan, nan="-"), text.number(math.inf), text.number(1234567.0)) == ("-", "inf", "1.235e+06")
+    assert text.table([["", "z", "phi"], ["peak", "1.5", "20"]]) == ["        z  phi", "peak  1.5   20"]
+    assert verify.number is text.number and campaign_table.number is text.number and metrics.number is text.number
+    assert campaign_table.aligned is text.table and metrics.aligned is text.table
+
+
+def test_a_scenario_reads_each_fmu_description_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    ensure_fmus()
+    fmus = {s: tmp_path / f"{m}.fmu" for s, m in cosim.scenario.FMU_SECTIONS.items()}
+    for path in fmus.values():
+        shutil.copy(DEFAULT_FMU_DIR / path.name, path)
+    reads: list[str] = []
+    real = cosim.scenario.read_model_description
+    monkeypatch.setattr(cosim.scenario, "read_model_description", lambda p: reads.append(p) or real(p))
+    data = tomllib.loads((SCENARIOS / "paper.toml").read_text()) | {"output": {"variables": ["plant.x[1]"]}}
+    for _ in range(3):
+        scenario = parse(data, "paper.toml", fmus)
+    assert len(reads) == 2 and scenario.variables == ["plant.x[1]"]
+    os.utime(fmus["plant"], ns=(0, os.stat(fmus["plant"]).st_mtime_ns + 1))   # rebuilt: read again
+    parse(data, "paper.toml", fmus)
+    assert len(reads) == 3 and reads[-1] == str(fmus["plant"].resolve())
