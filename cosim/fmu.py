@@ -199,12 +199,6 @@ class FMU:
             else:
                 raise TypeError(f"{self.path.name}: variable {name} has unsupported type {v.type}")
 
-    def get_reals(self, names: list[str]) -> list[float]:
-        vrs = (ctypes.c_uint * len(names))(*[self.variable(n).vr for n in names])
-        out = (ctypes.c_double * len(names))()
-        self.call("fmi2GetReal", vrs, len(names), out)
-        return list(out)
-
     def parameter_values(self, overrides: dict[str, Any]) -> dict[str, Any]:
         """Every parameter's value in a run: its start value, or the scenario's."""
         def typed(v: Variable) -> Any:

@@ -158,7 +158,7 @@ class Loop:
                 s |= c_get(cc, c_vr, c_n, c_buf) | p_set(pc, p_u_vr, 4, c_u)
             s |= p_get(pc, p_vr, p_n, p_buf)
             if s > 1:
-                return k, 3, "exchange", f"an exchange at t = {t:.6f} s"
+                return k, 3, "exchange", "an exchange"   # as the C loop says: same message on both paths
             record[k, 0] = t
             record[k, ps] = p_view
             record[k, cs] = c_view

@@ -11,7 +11,6 @@ and raises a ScenarioError naming the first fault, before any step.
 """
 from __future__ import annotations
 
-import hashlib
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
@@ -227,7 +226,3 @@ def load(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | N
                 raise ScenarioError(f"{path}: component {section!r}: its FMU is not the build in "
                                     f"{ours[section].parent} (another GUID); rebuild both with build.py")
         return parse(apply_overrides(data, overrides or []), source, ours)
-
-
-def digest(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
