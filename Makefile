@@ -1,11 +1,14 @@
 # The two commands of the README:
 #   make paper   sets everything up, builds the FMUs and runs the paper's scenario
 #   make test    sets everything up, builds the FMUs and runs the whole test suite
+# make toolchains installs (apt-get, only what is missing) mingw-w64 and Wine: the
+# win64 binaries and their test need them. make cross-check writes the FMI
+# cross-check package (build/cross-check/).
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: setup fmus paper test clean
+.PHONY: setup toolchains fmus paper test cross-check clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -14,7 +17,10 @@ $(VENV)/.installed: pyproject.toml requirements.lock
 
 setup: $(VENV)/.installed
 
-fmus: setup
+toolchains:
+	tools/install-toolchains.sh
+
+fmus: setup toolchains
 	$(PY) build.py
 
 paper: fmus
@@ -22,6 +28,9 @@ paper: fmus
 
 test: fmus
 	$(PY) -m pytest -q
+
+cross-check: fmus
+	$(PY) tools/cross_check.py
 
 clean:
 	rm -rf build results

@@ -417,6 +417,8 @@ def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
     binary = work / iface.model / "binaries" / "linux64" / f"{iface.model}.so"
     compile_binary(stage, c_files, binary, sanitize)
     check_exports(binary)
+    if not sanitize:
+        build_win64_binary(stage, c_files, work / iface.model / "binaries" / "win64" / f"{iface.model}.dll")
     (work / iface.model / "modelDescription.xml").write_text(final_model_description(iface, c_files))
     (work / iface.model / "documentation").mkdir()
     (work / iface.model / "documentation" / "index.html").write_text(documentation(iface))
@@ -427,6 +429,69 @@ def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
             if path.is_file():
                 archive.write(path, path.relative_to(work / iface.model).as_posix())
     return fmu
+
+
+# ------------------------------------------------------------------ win64, cross-compiled with mingw-w64
+
+MINGW_CC = "x86_64-w64-mingw32-gcc"      # Debian: gcc-mingw-w64-x86-64
+MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
+# Every Windows has these; a DLL that needs anything else (libgcc_s_seh-1.dll,
+# libwinpthread-1.dll) would not load in a Windows tool without it.
+WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "msvcrt.dll"}
+# The linux64 flags, less what means nothing for a DLL, plus -static (libgcc and
+# mingw's own runtime linked in) and -s (no symbol table: the exports stay).
+MINGW_CFLAGS = [f for f in CFLAGS if f != "-fPIC"] + ["-static", "-s"]
+# Included before every source: mingw-w64's isfinite is a type switch whose float
+# branch -Wconversion flags for every double; GCC's builtin is the same test.
+MINGW_PRELUDE = "#include <math.h>\n#undef isfinite\n#define isfinite(x) __builtin_isfinite(x)\n"
+
+
+def cross_compiler(command: str, package: str) -> str:
+    """The cross-compiler's path; a BuildError that says what to install."""
+    path = shutil.which(command)
+    if path is None:
+        raise BuildError(f"{command} not found: install the Debian package {package} "
+                         f"(`make toolchains` installs every cross tool the build needs)")
+    return path
+
+
+def build_win64_binary(stage: Path, c_files: list[str], target: Path) -> Path:
+    """binaries/win64/<Model>.dll from the same sources, then check what it imports and exports."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    prelude = stage.parent.parent / "mingw_prelude.h"   # outside the FMU's folder: not packed
+    prelude.write_text(MINGW_PRELUDE)
+    command = [cross_compiler(MINGW_CC, "gcc-mingw-w64-x86-64"), *MINGW_CFLAGS, "-include", str(prelude), "-I", str(stage),
+               "-o", str(target), *[str(stage / f) for f in c_files]]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise BuildError(f"cross-compiling {target.name} for win64 failed:\n{result.stderr}")
+    check_pe_binary(target)
+    return target
+
+
+def pe_tables(binary: Path) -> tuple[list[str], list[str]]:
+    """(imported DLLs, exported names) of a PE file, as objdump -p lists them."""
+    out = subprocess.run([cross_compiler(MINGW_OBJDUMP, "binutils-mingw-w64-x86-64"), "-p", str(binary)],
+                         capture_output=True, text=True, check=True).stdout
+    imports = re.findall(r"^\s*DLL Name: (\S+)", out, re.MULTILINE)
+    names = out.split("[Ordinal/Name Pointer] Table", 1)
+    exports = re.findall(r"^\s*\[\s*\d+\]\s+(\S+)\s*$", names[1].split("\n\n", 1)[0], re.MULTILINE) if len(names) > 1 else []
+    return imports, exports
+
+
+def check_pe_imports(binary: Path) -> list[str]:
+    """A Windows binary that needs only Windows' own DLLs (it was linked statically)."""
+    imports, exports = pe_tables(binary)
+    foreign = [dll for dll in imports if dll.lower() not in WINDOWS_SYSTEM_DLLS]
+    if foreign:
+        raise BuildError(f"{binary.name} imports DLLs that are not part of Windows: {foreign}")
+    return exports
+
+
+def check_pe_binary(binary: Path) -> None:
+    exports = check_pe_imports(binary)
+    if not exports or any(not name.startswith("fmi2") for name in exports):
+        raise BuildError(f"{binary.name} must export the fmi2 functions and nothing else, exports {exports}")
 
 
 def build_native_loop(target: Path) -> Path:

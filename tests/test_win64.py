@@ -1,0 +1,118 @@
+"""The win64 binaries: what each DLL imports and exports (objdump -p), and the
+paper's closed loop run from them under Wine by our own C importer
+(tools/win64_importer/fmi2_importer.c), against the linux64 run of cosim."""
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import build
+from toolchain_support import require, require_wine
+
+ROOT = Path(__file__).resolve().parent.parent
+MODELS = ("QuadrotorPlant", "RiseController")
+
+
+@pytest.fixture(scope="module")
+def dlls(fmu_paths: dict[str, Path], tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, Path]]:
+    """(win64 DLL, linux64 .so) of each model, as the .fmu carries them."""
+    require(build.MINGW_OBJDUMP, "binutils-mingw-w64-x86-64")
+    out, root = {}, tmp_path_factory.mktemp("win64")
+    for model in MODELS:
+        with zipfile.ZipFile(fmu_paths[model]) as archive:
+            archive.extract(f"binaries/win64/{model}.dll", root / model)
+            archive.extract(f"binaries/linux64/{model}.so", root / model)
+        out[model] = (root / model / "binaries" / "win64" / f"{model}.dll",
+                      root / model / "binaries" / "linux64" / f"{model}.so")
+    return out
+
+
+def linux_exports(so: Path) -> set[str]:
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    return {line.split()[-1] for line in out.splitlines() if line.split()[-1].startswith("fmi2")}
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_dll_imports_only_windows_and_exports_the_fmi2_functions(dlls, model: str) -> None:
+    dll, so = dlls[model]
+    imports, exports = build.pe_tables(dll)
+    assert {d.lower() for d in imports} <= build.WINDOWS_SYSTEM_DLLS, imports
+    assert "kernel32.dll" in {d.lower() for d in imports}
+    # the same 34 entry points as the linux64 binary, and nothing else
+    assert set(exports) == linux_exports(so) and len(exports) == 34
+
+
+def test_build_refuses_a_dll_that_needs_a_foreign_dll_or_exports_more(tmp_path: Path) -> None:
+    cc = require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
+    source = tmp_path / "bad.c"
+    source.write_text("#include <pthread.h>\n__declspec(dllexport) int fmi2Thread(void);\n"
+                      "__declspec(dllexport) int helper(void);\n"
+                      "int fmi2Thread(void) { return (int)(pthread_self() != 0); }\nint helper(void) { return 1; }\n")
+    dll = tmp_path / "bad.dll"
+    subprocess.run([cc, "-shared", "-o", str(dll), str(source), "-lwinpthread"], check=True)
+    with pytest.raises(build.BuildError, match=r"imports DLLs that are not part of Windows: \['libwinpthread-1.dll'\]"):
+        build.check_pe_binary(dll)
+    source.write_text("__declspec(dllexport) int fmi2One(void);\n__declspec(dllexport) int helper(void);\n"
+                      "int fmi2One(void) { return 1; }\nint helper(void) { return 1; }\n")
+    static = tmp_path / "static.dll"
+    subprocess.run([cc, "-shared", "-static", "-o", str(static), str(source)], check=True)
+    with pytest.raises(build.BuildError, match="must export the fmi2 functions and nothing else"):
+        build.check_pe_binary(static)
+
+
+def read_trajectory(path: Path) -> tuple[list[str], np.ndarray]:
+    with path.open() as f:
+        header = next(csv.reader(f))
+    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+@pytest.fixture(scope="module")
+def wine_run(fmu_paths: dict[str, Path]) -> tuple[list[str], np.ndarray]:
+    require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
+    require_wine()
+    out = ROOT / "build" / "win64" / "paper-wine.csv"
+    result = subprocess.run([sys.executable, str(ROOT / "tools" / "wine_importer.py"), str(ROOT / "scenarios" / "paper.toml"),
+                             str(out), "--fmu-dir", str(fmu_paths[MODELS[0]].parent)],
+                            capture_output=True, text=True, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    return read_trajectory(out)
+
+
+def test_paper_loop_under_wine_matches_linux64_to_the_last_bits_of_libm(wine_run, fmu_paths) -> None:
+    from cosim.master import Simulator
+    from cosim.run import load_scenario
+    header, wine = wine_run
+    scenario = load_scenario(ROOT / "scenarios" / "paper.toml", fmu_dir=fmu_paths[MODELS[0]].parent)
+    with Simulator(fmu_paths[MODELS[0]].parent) as sim:
+        linux = sim.run(scenario)
+    assert linux.status == "OK" and wine.shape == linux.data.shape == (40001, len(linux.columns))
+    assert sorted(header) == sorted(linux.columns)
+    assert np.array_equal(wine[:, 0], linux.time)
+    wine = wine[:, [header.index(name) for name in linux.columns]]
+    # The two runs differ only where mingw-w64's sin, cos or log (statically linked)
+    # round the last bit differently from glibc's: measured 2.8e-14 N in u_z
+    # (1 ulp of 100 N), 5.6e-17 rad in the errors (README, "Windows").
+    for j, name in enumerate(linux.columns[1:], 1):
+        scale = max(1.0, float(np.max(np.abs(linux.data[:, j]))))
+        assert np.max(np.abs(wine[:, j] - linux.data[:, j])) <= 1e-12 * scale, name
+
+
+def test_wine_importer_refuses_a_bad_plan_with_the_line(tmp_path: Path) -> None:
+    require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
+    wine = require_wine()
+    sys.path.insert(0, str(ROOT / "tools"))
+    import wine_importer
+    exe = wine_importer.importer_exe()
+    wine_importer.prepare_prefix()
+    plan = tmp_path / "bad.plan"
+    plan.write_text("time 0000000000000000 4044000000000000 3f50624dd2f1a9fc 40000\nconnect 0 1 1 2\n")
+    result = subprocess.run([wine, str(exe), wine_importer.windows_path(plan), wine_importer.windows_path(tmp_path / "o.csv")],
+                            env=wine_importer.wine_env(), capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "bad.plan:2: not a valid directive" in result.stderr

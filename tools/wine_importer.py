@@ -1,0 +1,196 @@
+"""Run a scenario's closed loop on the FMUs' win64 DLLs, under Wine, with our own C importer.
+
+    python tools/wine_importer.py SCENARIO OUT.csv [--fmu-dir build/fmus]
+
+tools/win64_importer/fmi2_importer.c, cross-compiled with build.py's mingw-w64
+flags, loads each FMU's binaries/win64/<Model>.dll with LoadLibrary and
+GetProcAddress and makes the calls of cosim's master (gauss-seidel only).
+This module compiles it (build/win64/fmi2_importer.exe), keeps one Wine
+prefix (build/wine, made once with wineboot), writes the importer's plan from
+the scenario and the FMUs' modelDescriptions, and runs it. OUT.csv has
+"time" and "plant.NAME", "controller.NAME" columns, as cosim's trajectory.
+
+Exit status: 0 when the run ends well, 1 when an FMU refused a call, 2 for bad
+input or a missing tool (the line names which, and the package to install).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+import build  # noqa: E402  (the cross-compiler and its flags: one place)
+from cosim.fmu import fmu_path  # noqa: E402
+from cosim.scenario import FMU_SECTIONS, Scenario  # noqa: E402
+
+SOURCE = ROOT / "tools" / "win64_importer" / "fmi2_importer.c"
+WORK = ROOT / "build" / "win64"
+PREFIX = ROOT / "build" / "wine"
+RECORDED = ("input", "output", "local")   # what cosim's master records
+
+
+class WineError(RuntimeError):
+    """A missing tool or a failed step; the message says which and what to do."""
+
+
+@dataclass(frozen=True)
+class Model:
+    section: str
+    identifier: str
+    guid: str
+    folder: Path
+    variables: dict   # name -> fmpy ScalarVariable
+
+
+def wine_command() -> str:
+    """Debian's wine64 lives in /usr/lib/wine; `wine` runs 64-bit programs too."""
+    found = shutil.which("wine64") or shutil.which("wine64", path="/usr/lib/wine") or shutil.which("wine")
+    if found is None:
+        raise WineError("wine not found: install the Debian package wine64 (`make toolchains` does)")
+    return found
+
+
+def wine_env() -> dict[str, str]:
+    """Quiet and quick: no debug channels, no Mono or Gecko installer, our own prefix."""
+    return os.environ | {"WINEPREFIX": str(PREFIX), "WINEDEBUG": "-all", "WINEDLLOVERRIDES": "mscoree,mshtml="}
+
+
+def prepare_prefix() -> Path:
+    """build/wine, made once (wineboot takes a few seconds; later runs reuse it)."""
+    if not (PREFIX / "system.reg").is_file():
+        PREFIX.mkdir(parents=True, exist_ok=True)
+        result = subprocess.run([wine_command(), "wineboot", "--init"], env=wine_env(), capture_output=True, text=True)
+        if result.returncode != 0:
+            raise WineError(f"wineboot --init in {PREFIX} failed:\n{result.stderr}")
+        server = shutil.which("wineserver") or "/usr/lib/wine/wineserver64"
+        subprocess.run([server, "-w"], env=wine_env(), capture_output=True)
+    return PREFIX
+
+
+def importer_exe() -> Path:
+    """build/win64/fmi2_importer.exe, compiled when its source is newer."""
+    target = WORK / "fmi2_importer.exe"
+    if target.is_file() and target.stat().st_mtime_ns >= SOURCE.stat().st_mtime_ns:
+        return target
+    WORK.mkdir(parents=True, exist_ok=True)
+    flags = [f for f in build.MINGW_CFLAGS if f not in ("-shared", "-fvisibility=hidden")]
+    command = [build.cross_compiler(build.MINGW_CC, "gcc-mingw-w64-x86-64"), *flags,
+               "-I", str(build.fmi_headers()), "-o", str(target), str(SOURCE)]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise WineError(f"compiling {SOURCE.name} failed:\n{result.stderr}")
+    build.check_pe_imports(target)
+    return target
+
+
+def windows_path(path: Path) -> str:
+    """Wine's Z: drive is the Unix root."""
+    return "Z:" + str(PurePosixPath(path.resolve())).replace("/", "\\")
+
+
+def extract_model(section: str, fmu: Path) -> Model:
+    from fmpy import read_model_description
+    md = read_model_description(str(fmu))
+    identifier = md.coSimulation.modelIdentifier
+    folder = WORK / "fmus" / section
+    if folder.exists():
+        shutil.rmtree(folder)
+    with zipfile.ZipFile(fmu) as archive:
+        archive.extractall(folder)
+    if not (folder / "binaries" / "win64" / f"{identifier}.dll").is_file():
+        raise WineError(f"{fmu}: has no binaries/win64/{identifier}.dll; build it with `python build.py`")
+    return Model(section, identifier, md.guid, folder, {v.name: v for v in md.modelVariables})
+
+
+def bits(value: float) -> str:
+    """A double as its 16 hex digits: no decimal conversion on either side."""
+    return struct.pack(">d", float(value)).hex()
+
+
+def links(models: list[Model]) -> list[tuple[int, int, int, int, bool]]:
+    """Each output to the input of the same name in another FMU, grouped by source
+    in the plan's order (gauss-seidel): (from, vr, to, vr, forward)."""
+    out = []
+    for i, source in enumerate(models):
+        for name, v in source.variables.items():
+            if v.causality != "output":
+                continue
+            for j, target in enumerate(models):
+                w = target.variables.get(name)
+                if j != i and w is not None and w.causality == "input":
+                    out.append((i, v.valueReference, j, w.valueReference, i < j))
+    return out
+
+
+def parameter_lines(index: int, model: Model, values: dict) -> list[str]:
+    lines = []
+    for name, value in values.items():
+        v = model.variables[name]
+        if v.type == "Real":
+            lines.append(f"real {index} {v.valueReference} {bits(value)}")
+        elif v.type == "Integer":
+            lines.append(f"integer {index} {v.valueReference} {int(value)}")
+        else:
+            lines.append(f"boolean {index} {v.valueReference} {1 if value else 0}")
+    return lines
+
+
+def plan_text(scenario: Scenario, models: list[Model]) -> str:
+    """The importer's plan: the FMUs, the time grid, parameters, connections, columns."""
+    if scenario.coupling != "gauss-seidel":
+        raise WineError(f"{scenario.source}: coupling {scenario.coupling!r}: the win64 importer runs gauss-seidel only")
+    lines = [f"# {scenario.name} ({scenario.source}), written by tools/wine_importer.py"]
+    lines += [f"fmu {m.section} {m.identifier} {m.guid} {windows_path(m.folder)}" for m in models]
+    lines.append(f"time {bits(scenario.start_time)} {bits(scenario.stop_time)} {bits(scenario.step)} {scenario.steps}")
+    for k, m in enumerate(models):
+        lines += parameter_lines(k, m, scenario.parameters(m.section))
+    wiring = links(models)
+    lines += [f"initial {a} {va} {b} {vb}" for a, va, b, vb, forward in wiring if forward]
+    lines += [f"connect {a} {va} {b} {vb}" for a, va, b, vb, _ in wiring]
+    for k, m in enumerate(models):
+        lines += [f"record {k} {v.valueReference} {m.section}.{name}" for name, v in m.variables.items()
+                  if v.causality in RECORDED and v.type == "Real"]
+    return "\n".join(lines) + "\n"
+
+
+def run(scenario: Scenario, out_csv: Path, fmu_dir: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the scenario under Wine; OUT.csv is written as the importer goes."""
+    models = [extract_model(section, fmu_path(model, fmu_dir)) for section, model in FMU_SECTIONS.items()]
+    plan = WORK / f"{scenario.name}.plan"
+    plan.write_text(plan_text(scenario, models))
+    exe = importer_exe()
+    prepare_prefix()
+    out_csv.parent.mkdir(parents=True, exist_ok=True)
+    return subprocess.run([wine_command(), str(exe), windows_path(plan), windows_path(out_csv.resolve())],
+                          env=wine_env(), capture_output=True, text=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("scenario", type=Path)
+    parser.add_argument("out", type=Path)
+    parser.add_argument("--fmu-dir", type=Path, default=None)
+    args = parser.parse_args(argv)
+    from cosim.run import load_scenario
+    from cosim.scenario import ScenarioError
+    try:
+        result = run(load_scenario(args.scenario, fmu_dir=args.fmu_dir), args.out, args.fmu_dir)
+    except (WineError, build.BuildError, ScenarioError, FileNotFoundError) as error:
+        print(f"wine_importer: error: {error}", file=sys.stderr)
+        return 2
+    sys.stderr.write(result.stderr)
+    return result.returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())
