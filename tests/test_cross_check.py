@@ -1,0 +1,116 @@
+"""The FMI cross-check package (tools/cross_check.py): fmpy's own validator of
+vendor repositories finds no problem, and fmpy re-simulates each linux64 FMU
+from the package's own files (_in.csv, _ref.opt) onto its _ref.csv."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.cross_check import validate_result
+from fmpy.cross_check.validate_vendor_repo import read_csv, validate_repo
+from fmpy.util import read_ref_opt_file
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tools"))
+import cross_check  # noqa: E402
+
+# fmpy 0.3.32's validator imports scipy.ndimage.filters, deprecated in SciPy 1.x
+pytestmark = pytest.mark.filterwarnings("ignore:Please import:DeprecationWarning")
+
+
+@pytest.fixture(scope="module")
+def package(fmu_paths: dict[str, Path], tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("cross-check")
+    fmu_dir = next(iter(fmu_paths.values())).parent
+    result = subprocess.run([sys.executable, str(ROOT / "tools" / "cross_check.py"), "--fmu-dir", str(fmu_dir),
+                             "--out", str(out)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    return out
+
+
+def model_folders(package: Path) -> list[Path]:
+    return sorted(p.parent for p in package.glob("fmus/*/*/*/*/*/*/*.fmu"))
+
+
+def expected_variants(fmu_dir: Path) -> set[tuple[str, str, str, str]]:
+    """(version, kind, platform, model) from each archive's own binaries/ folders."""
+    out = set()
+    for fmu in fmu_dir.glob("*.fmu"):
+        md = read_model_description(str(fmu))
+        with zipfile.ZipFile(fmu) as archive:
+            platforms = {n.split("/")[1] for n in archive.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
+        kinds = [k for k, present in (("cs", md.coSimulation), ("me", md.modelExchange)) if present]
+        out |= {(md.fmiVersion, k, p, fmu.stem) for k in kinds for p in platforms}
+    return out
+
+
+def test_fmpy_validator_finds_no_problem(package: Path, fmu_paths: dict[str, Path]) -> None:
+    fmu_count, result_count, problems = validate_repo(str(package))
+    assert problems == []
+    found = {(f.parts[-6], f.parts[-5], f.parts[-4], f.name) for f in model_folders(package)}
+    assert found == expected_variants(next(iter(fmu_paths.values())).parent)
+    assert fmu_count == len(found) and result_count == 0
+    for model in ("QuadrotorPlant", "RiseController"):
+        assert {("2.0", "cs", "linux64", model), ("2.0", "cs", "win64", model)} <= found
+    assert all(f.parts[-3:-1] == (cross_check.TOOL, cross_check.tool_version()) for f in model_folders(package))
+
+
+def test_fmpy_validator_reports_a_broken_reference(package: Path, tmp_path: Path) -> None:
+    copy = tmp_path / "broken"
+    shutil.copytree(package, copy)
+    folder = next(f for f in model_folders(copy) if f.name == "QuadrotorPlant")
+    ref = folder / "QuadrotorPlant_ref.csv"
+    ref.write_text(ref.read_text().replace('"x[1]"', '"altitude"', 1))
+    (folder / "QuadrotorPlant_ref.opt").write_text("StartTime, 0.0\nStopTime, 40.0\n")
+    _, _, problems = validate_repo(str(copy))
+    assert any("Variable 'altitude' does not exist" in p for p in problems)
+    assert any("Missing element 'StepSize'" in p for p in problems)
+
+
+@pytest.mark.parametrize("model", ["QuadrotorPlant", "RiseController", "ClosedLoop"])
+def test_files_follow_the_rules(package: Path, model: str) -> None:
+    folders = [f for f in model_folders(package) if f.name == model]
+    assert folders
+    for folder in folders:
+        md = read_model_description(str(folder / f"{model}.fmu"))
+        opt = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
+        default = md.defaultExperiment
+        assert (opt["StartTime"], opt["StopTime"], opt["StepSize"]) == \
+            (float(default.startTime), float(default.stopTime), float(default.stepSize))
+        inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+        assert (folder / f"{model}_in.csv").is_file() == bool(inputs)
+        if inputs:
+            assert list(read_csv(str(folder / f"{model}_in.csv")).dtype.names) == ["time", *inputs]
+        ref = read_csv(str(folder / f"{model}_ref.csv"))
+        assert list(ref.dtype.names[1:]) == [v.name for v in md.modelVariables if v.causality == "output"]
+        assert ref["time"][0] == opt["StartTime"] and ref["time"][-1] == pytest.approx(opt["StopTime"])
+        assert (folder / f"{model}_ref.csv").stat().st_size < 1e6
+        script = folder / (f"{model}_cc.bat" if folder.parts[-4] == "win64" else f"{model}_cc.sh")
+        call = script.read_text().splitlines()[-1]
+        for part in (f"-h {opt['StepSize']!r}", f"-s {opt['StopTime']!r}", f"{model}.fmu", f"-o {model}_cc.csv"):
+            assert part in call
+        assert (f"-i {model}_in.csv" in call) == bool(inputs)
+        assert f"# {model}" in (folder / "ReadMe.md").read_text()
+
+
+@pytest.mark.parametrize("model", ["QuadrotorPlant", "RiseController", "ClosedLoop"])
+def test_fmpy_resimulates_the_reference(package: Path, model: str) -> None:
+    folder = next(f for f in model_folders(package) if f.name == model and f.parts[-4] == "linux64")
+    opt = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
+    ref = read_csv(str(folder / f"{model}_ref.csv"))
+    inputs = folder / f"{model}_in.csv"
+    result = simulate_fmu(str(folder / f"{model}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"],
+                          output_interval=opt["StepSize"], output=list(ref.dtype.names[1:]),
+                          input=read_csv(str(inputs)) if inputs.is_file() else None)
+    assert validate_result(result, ref, opt["StartTime"], opt["StopTime"]) is None
+    rows = np.searchsorted(result["time"], ref["time"] - 1e-9)
+    assert np.allclose(result["time"][rows], ref["time"], rtol=0, atol=1e-9)
+    for name in ref.dtype.names[1:]:
+        span = max(1.0, float(np.ptp(ref[name])))
+        assert np.max(np.abs(result[name][rows] - ref[name])) <= 1e-9 * span, name
