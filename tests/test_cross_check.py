@@ -114,3 +114,25 @@ def test_fmpy_resimulates_the_reference(package: Path, model: str) -> None:
     for name in ref.dtype.names[1:]:
         span = max(1.0, float(np.ptp(ref[name])))
         assert np.max(np.abs(result[name][rows] - ref[name])) <= 1e-9 * span, name
+
+
+@pytest.mark.parametrize("model", ["QuadrotorPlant", "RiseController"])
+def test_win64_dll_reproduces_the_reference_under_wine(package: Path, model: str, tmp_path: Path) -> None:
+    """The win64 folders carry the linux64 reference: our C importer runs the folder's
+    DLL under Wine with the folder's _in.csv and _ref.opt onto it."""
+    import build
+    from toolchain_support import require, require_wine
+    require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
+    require_wine()
+    import wine_importer
+    folder = next(f for f in model_folders(package) if f.name == model and f.parts[-4] == "win64")
+    out = tmp_path / f"{model}_wine.csv"
+    result = wine_importer.run_cross_check(folder, out)
+    assert result.returncode == 0, result.stderr
+    ref, wine = read_csv(str(folder / f"{model}_ref.csv")), read_csv(str(out))
+    opt = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
+    assert validate_result(wine, ref, opt["StartTime"], opt["StopTime"]) is None
+    rows = np.searchsorted(wine["time"], ref["time"] - 1e-9)
+    assert np.allclose(wine["time"][rows], ref["time"], rtol=0, atol=1e-9)
+    for name in ref.dtype.names[1:]:   # measured: at most 4e-15 of the span (15-digit _ref.csv, libm's last bits)
+        assert np.max(np.abs(wine[name][rows] - ref[name])) <= 1e-9 * max(1.0, float(np.ptp(ref[name]))), name

@@ -1,6 +1,7 @@
 """Run a scenario's closed loop on the FMUs' win64 DLLs, under Wine, with our own C importer.
 
     python tools/wine_importer.py SCENARIO OUT.csv [--fmu-dir build/fmus]
+    python tools/wine_importer.py --cross-check build/cross-check/fmus/2.0/cs/win64/.../MODEL OUT.csv
 
 tools/win64_importer/fmi2_importer.c, cross-compiled with build.py's mingw-w64
 flags, loads each FMU's binaries/win64/<Model>.dll with LoadLibrary and
@@ -9,6 +10,8 @@ This module compiles it (build/win64/fmi2_importer.exe), keeps one Wine
 prefix (build/wine, made once with wineboot), writes the importer's plan from
 the scenario and the FMUs' modelDescriptions, and runs it. OUT.csv has
 "time" and "plant.NAME", "controller.NAME" columns, as cosim's trajectory.
+With --cross-check it runs one FMU of the cross-check package (tools/cross_check.py)
+with its _in.csv and _ref.opt, and records the _ref.csv columns.
 
 Exit status: 0 when the run ends well, 1 when an FMU refused a call, 2 for bad
 input or a missing tool (the line names which, and the package to install).
@@ -163,11 +166,32 @@ def plan_text(scenario: Scenario, models: list[Model]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(scenario: Scenario, out_csv: Path, fmu_dir: Path | None = None) -> subprocess.CompletedProcess:
-    """Run the scenario under Wine; OUT.csv is written as the importer goes."""
-    models = [extract_model(section, fmu_path(model, fmu_dir)) for section, model in FMU_SECTIONS.items()]
-    plan = WORK / f"{scenario.name}.plan"
-    plan.write_text(plan_text(scenario, models))
+def cross_check_plan(folder: Path) -> str:
+    """The plan of one cross-check folder (tools/cross_check.py): its FMU alone over the
+    _ref.opt experiment, the _in.csv signals as inputs, the _ref.csv columns recorded."""
+    from fmpy.cross_check.validate_vendor_repo import read_csv
+    from fmpy.util import read_ref_opt_file
+    name = folder.name
+    model = extract_model(name, folder / f"{name}.fmu")
+    opt = read_ref_opt_file(str(folder / f"{name}_ref.opt"))
+    steps = int(round((opt["StopTime"] - opt["StartTime"]) / opt["StepSize"]))
+    lines = [f"# {folder}, written by tools/wine_importer.py",
+             f"fmu {name} {model.identifier} {model.guid} {windows_path(model.folder)}",
+             f"time {bits(opt['StartTime'])} {bits(opt['StopTime'])} {bits(opt['StepSize'])} {steps}"]
+    if (folder / f"{name}_in.csv").is_file():
+        table = read_csv(str(folder / f"{name}_in.csv"))
+        columns = table.dtype.names
+        lines += [f"input 0 {model.variables[c].valueReference}" for c in columns[1:]]
+        lines += ["row " + " ".join(bits(row[c]) for c in columns) for row in table]
+    ref = read_csv(str(folder / f"{name}_ref.csv"))
+    lines += [f"record 0 {model.variables[c].valueReference} {c}" for c in ref.dtype.names[1:]]
+    return "\n".join(lines) + "\n"
+
+
+def run_plan(text: str, plan: Path, out_csv: Path) -> subprocess.CompletedProcess:
+    """Write the plan, run the importer on it under Wine; OUT.csv is written as it goes."""
+    plan.parent.mkdir(parents=True, exist_ok=True)
+    plan.write_text(text)
     exe = importer_exe()
     prepare_prefix()
     out_csv.parent.mkdir(parents=True, exist_ok=True)
@@ -175,16 +199,32 @@ def run(scenario: Scenario, out_csv: Path, fmu_dir: Path | None = None) -> subpr
                           env=wine_env(), capture_output=True, text=True)
 
 
+def run(scenario: Scenario, out_csv: Path, fmu_dir: Path | None = None) -> subprocess.CompletedProcess:
+    """Run the scenario's closed loop under Wine."""
+    models = [extract_model(section, fmu_path(model, fmu_dir)) for section, model in FMU_SECTIONS.items()]
+    return run_plan(plan_text(scenario, models), WORK / f"{scenario.name}.plan", out_csv)
+
+
+def run_cross_check(folder: Path, out_csv: Path) -> subprocess.CompletedProcess:
+    """Run one win64 cross-check folder's experiment under Wine."""
+    return run_plan(cross_check_plan(folder), WORK / f"{folder.name}-cross-check.plan", out_csv)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("scenario", type=Path)
+    parser.add_argument("scenario", type=Path, help="a scenario file, or with --cross-check a cross-check model folder")
     parser.add_argument("out", type=Path)
     parser.add_argument("--fmu-dir", type=Path, default=None)
+    parser.add_argument("--cross-check", action="store_true",
+                        help="run the experiment of a folder that tools/cross_check.py wrote")
     args = parser.parse_args(argv)
     from cosim.run import load_scenario
     from cosim.scenario import ScenarioError
     try:
-        result = run(load_scenario(args.scenario, fmu_dir=args.fmu_dir), args.out, args.fmu_dir)
+        if args.cross_check:
+            result = run_cross_check(args.scenario, args.out)
+        else:
+            result = run(load_scenario(args.scenario, fmu_dir=args.fmu_dir), args.out, args.fmu_dir)
     except (WineError, build.BuildError, ScenarioError, FileNotFoundError) as error:
         print(f"wine_importer: error: {error}", file=sys.stderr)
         return 2

@@ -17,7 +17,12 @@
 //     initial FMU VR FMU VR                           (copied once, in initialisation mode)
 //     connect FMU VR FMU VR                           (copied at each communication point, in order)
 //     record FMU VR COLUMN                            (read after the exchange, one CSV column)
+//     input FMU VR                                    (an input signal: one more column of the rows)
+//     row TIME VALUE...                               (the input signals at TIME, linear between rows)
 //
+// The inputs are set in initialisation mode at START and, at each
+// communication point, after the row is written and before the doSteps (as
+// fmpy's simulate_fmu and tools/cross_check.py apply an _in.csv).
 // OUT.csv has "time" and the recorded columns, one row per communication
 // point, printed with 17 significant digits by mingw-w64's own printf (exact
 // to the bit). Exit status 0 when the run ends well, 1 when an FMU refuses a
@@ -33,7 +38,8 @@
 
 #include "fmi2Functions.h"
 
-enum { MAX_FMUS = 8, MAX_LINKS = 256, MAX_VALUES = 1024, MAX_RECORDED = 512, LINE = 4096 };
+enum { MAX_FMUS = 8, MAX_LINKS = 256, MAX_VALUES = 1024, MAX_RECORDED = 512, MAX_INPUTS = 64, MAX_ROWS = 4096,
+       LINE = 4096 };
 
 typedef struct {
     char name[64], identifier[128], guid[128], unzipdir[LINE];
@@ -76,7 +82,9 @@ typedef struct {
     Link initial[MAX_LINKS], connect[MAX_LINKS];
     Value values[MAX_VALUES];
     Recorded recorded[MAX_RECORDED];
-    int nFmus, nInitial, nConnect, nValues, nRecorded;
+    Recorded inputs[MAX_INPUTS];
+    double rows[MAX_ROWS][MAX_INPUTS + 1];   // time, then one value per input
+    int nFmus, nInitial, nConnect, nValues, nRecorded, nInputs, nRows;
     double start, stop, step;
     long steps;
 } Plan;
@@ -153,6 +161,32 @@ static int parseRecorded(Plan *plan, const char *rest) {
     return 1;
 }
 
+static int parseInput(Plan *plan, const char *rest) {
+    Recorded *r;
+    unsigned vr;
+    if (plan->nInputs == MAX_INPUTS || plan->nRows > 0) return 0;   // inputs are declared before the rows
+    r = &plan->inputs[plan->nInputs];
+    if (sscanf(rest, "%d %u", &r->fmu, &vr) != 2 || !validFmu(plan, r->fmu)) return 0;
+    r->vr = vr;
+    plan->nInputs++;
+    return 1;
+}
+
+static int parseRow(Plan *plan, const char *rest) {
+    double *row;
+    char text[32];
+    int i, used = 0;
+    if (plan->nRows == MAX_ROWS) return 0;
+    row = plan->rows[plan->nRows];
+    for (i = 0; i <= plan->nInputs; i++) {
+        if (sscanf(rest, "%31s %n", text, &used) != 1 || !parseReal(text, &row[i])) return 0;
+        rest += used;
+    }
+    if (*rest || (plan->nRows > 0 && !(row[0] > plan->rows[plan->nRows - 1][0]))) return 0;   // times increase
+    plan->nRows++;
+    return 1;
+}
+
 static int parseDirective(Plan *plan, const char *word, const char *rest) {
     if (!strcmp(word, "fmu")) return parseFmu(plan, rest);
     if (!strcmp(word, "time")) return parseTime(plan, rest);
@@ -160,6 +194,8 @@ static int parseDirective(Plan *plan, const char *word, const char *rest) {
     if (!strcmp(word, "integer")) return parseValue(plan, 'i', rest);
     if (!strcmp(word, "boolean")) return parseValue(plan, 'b', rest);
     if (!strcmp(word, "record")) return parseRecorded(plan, rest);
+    if (!strcmp(word, "input")) return parseInput(plan, rest);
+    if (!strcmp(word, "row")) return parseRow(plan, rest);
     if (!strcmp(word, "initial"))
         return plan->nInitial < MAX_LINKS && parseLink(plan, rest, &plan->initial[plan->nInitial++]);
     if (!strcmp(word, "connect"))
@@ -180,6 +216,7 @@ static int readPlan(const char *path, Plan *plan) {
     }
     fclose(file);
     if (ok && (plan->nFmus == 0 || plan->steps == 0)) ok = badPlan(path, number, "needs fmu and time directives");
+    if (ok && plan->nInputs > 0 && plan->nRows == 0) ok = badPlan(path, number, "declares inputs but gives no row");
     return ok;
 }
 
@@ -263,6 +300,30 @@ static int copy(Plan *plan, const Link *links, int n) {
     return 1;
 }
 
+// Input j at time t: linear between the rows around t, the first or last row
+// outside them (numpy's interp, which tools/cross_check.py uses).
+static double inputAt(const Plan *plan, int j, double t) {
+    int i = 0;
+    if (t <= plan->rows[0][0]) return plan->rows[0][j + 1];
+    if (t >= plan->rows[plan->nRows - 1][0]) return plan->rows[plan->nRows - 1][j + 1];
+    while (plan->rows[i + 1][0] <= t) i++;
+    {
+        const double *a = plan->rows[i], *b = plan->rows[i + 1];
+        const double slope = (b[j + 1] - a[j + 1]) / (b[0] - a[0]);
+        return slope * (t - a[0]) + a[j + 1];
+    }
+}
+
+static int applyInputs(Plan *plan, double t) {
+    int j;
+    for (j = 0; j < plan->nInputs; j++) {
+        Fmu *f = &plan->fmus[plan->inputs[j].fmu];
+        const fmi2Real value = inputAt(plan, j, t);
+        if (!ok(f, "fmi2SetReal", f->setReal(f->component, &plan->inputs[j].vr, 1, &value))) return 0;
+    }
+    return 1;
+}
+
 // cosim's Simulator.prepare: each FMU set up and parameterised in turn, the
 // initial exchange, then each leaves initialisation mode.
 static int initialize(Plan *plan) {
@@ -277,7 +338,7 @@ static int initialize(Plan *plan) {
             if (plan->values[i].fmu == k && !setValue(plan, &plan->values[i])) return 0;
         }
     }
-    if (!copy(plan, plan->initial, plan->nInitial)) return 0;
+    if (!applyInputs(plan, plan->start) || !copy(plan, plan->initial, plan->nInitial)) return 0;
     for (k = 0; k < plan->nFmus; k++) {
         Fmu *f = &plan->fmus[k];
         if (!ok(f, "fmi2ExitInitializationMode", f->exitInitializationMode(f->component))) return 0;
@@ -310,6 +371,7 @@ static int run(Plan *plan, FILE *out) {
         const double t = plan->start + (double)k * plan->step;
         if (!copy(plan, plan->connect, plan->nConnect) || !writeRow(plan, out, t)) return 0;
         if (k == plan->steps) break;
+        if (!applyInputs(plan, t)) return 0;
         for (i = 0; i < plan->nFmus; i++) {
             Fmu *f = &plan->fmus[i];
             if (!ok(f, "fmi2DoStep", f->doStep(f->component, t, plan->step, fmi2True))) return 0;
