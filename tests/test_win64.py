@@ -98,6 +98,8 @@ def test_paper_loop_under_wine_matches_linux64_to_the_last_bits_of_libm(wine_run
     # The two runs differ only where mingw-w64's sin, cos or log (statically linked)
     # round the last bit differently from glibc's: measured 2.8e-14 N in u_z
     # (1 ulp of 100 N), 5.6e-17 rad in the errors (README, "Windows").
+    for name in (c for c in linux.columns if c.startswith("plant.d[")):   # the noise calls no libm function but sqrt
+        assert np.array_equal(wine[:, linux.columns.index(name)], linux.column(name)), name
     for j, name in enumerate(linux.columns[1:], 1):
         scale = max(1.0, float(np.max(np.abs(linux.data[:, j]))))
         assert np.max(np.abs(wine[:, j] - linux.data[:, j])) <= 1e-12 * scale, name
@@ -116,3 +118,32 @@ def test_wine_importer_refuses_a_bad_plan_with_the_line(tmp_path: Path) -> None:
                             env=wine_importer.wine_env(), capture_output=True, text=True)
     assert result.returncode == 2
     assert "bad.plan:2: not a valid directive" in result.stderr
+
+
+def readme_fmu_table() -> dict[str, tuple[str, str, set[str]]]:
+    """The README's table of what each FMU carries: name -> (FMI version, interface, platforms)."""
+    rows = {}
+    for line in (ROOT / "README.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and cells[0].startswith("`") and cells[0].endswith(".fmu`"):
+            platforms = {p.split("(")[0].strip() for p in cells[3].split(",")}
+            rows[cells[0].strip("`")[:-4]] = (cells[1], cells[2], platforms)
+    return rows
+
+
+def test_readme_lists_each_fmus_platforms_versions_and_interfaces(fmu_paths: dict[str, Path]) -> None:
+    from fmpy import read_model_description
+    folder = fmu_paths[MODELS[0]].parent
+    table = readme_fmu_table()
+    assert set(table) == {f.stem for f in folder.glob("*.fmu")}
+    for model, (version, interface, platforms) in table.items():
+        fmu = folder / f"{model}.fmu"
+        md = read_model_description(str(fmu))
+        interfaces = [n for n, present in (("Co-Simulation", md.coSimulation), ("Model Exchange", md.modelExchange))
+                      if present is not None]
+        with zipfile.ZipFile(fmu) as archive:
+            names = archive.namelist()
+        found = {n.split("/")[1] for n in names if n.startswith("binaries/") and n.count("/") >= 2}
+        if any(n.startswith("sources/") for n in names):
+            found.add("C sources")
+        assert (version, interface, platforms) == (md.fmiVersion, ", ".join(interfaces), found), model
