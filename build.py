@@ -7,7 +7,8 @@ units, ModelStructure), derives the GUID from the file's content, generates
 the C variable table and start values (model_vars.h/.c), compiles the shared
 FMI layer (fmu/common) with the model (fmu/plant or fmu/controller), checks
 that only fmi2 functions are exported, and packs build/fmus/<Model>.fmu with
-its binary, its sources and its documentation. It also compiles cosim's
+its binary, its sources and its documentation. The win64 DLL is cross-compiled
+from the same sources with mingw-w64 (build_win64_binary). It also compiles cosim's
 stepping loop in C (build/lib/libcosimloop.so).
 
     python build.py              # build/fmus/*.fmu
