@@ -101,19 +101,25 @@ def test_files_follow_the_rules(package: Path, model: str) -> None:
 
 @pytest.mark.parametrize("model", ["QuadrotorPlant", "RiseController", "ClosedLoop"])
 def test_fmpy_resimulates_the_reference(package: Path, model: str) -> None:
-    folder = next(f for f in model_folders(package) if f.name == model and f.parts[-4] == "linux64")
-    opt = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
-    ref = read_csv(str(folder / f"{model}_ref.csv"))
-    inputs = folder / f"{model}_in.csv"
-    result = simulate_fmu(str(folder / f"{model}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"],
-                          output_interval=opt["StepSize"], output=list(ref.dtype.names[1:]),
-                          input=read_csv(str(inputs)) if inputs.is_file() else None)
-    assert validate_result(result, ref, opt["StartTime"], opt["StopTime"]) is None
-    rows = np.searchsorted(result["time"], ref["time"] - 1e-9)
-    assert np.allclose(result["time"][rows], ref["time"], rtol=0, atol=1e-9)
-    for name in ref.dtype.names[1:]:
-        span = max(1.0, float(np.ptp(ref[name])))
-        assert np.max(np.abs(result[name][rows] - ref[name])) <= 1e-9 * span, name
+    folders = [f for f in model_folders(package) if f.name == model and f.parts[-4] == "linux64"]
+    assert folders
+    for folder in folders:
+        kind = folder.parts[-5]
+        opt = read_ref_opt_file(str(folder / f"{model}_ref.opt"))
+        ref = read_csv(str(folder / f"{model}_ref.csv"))
+        inputs = folder / f"{model}_in.csv"
+        result = simulate_fmu(str(folder / f"{model}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"],
+                              output_interval=opt["StepSize"], output=list(ref.dtype.names[1:]),
+                              fmi_type="ModelExchange" if kind == "me" else "CoSimulation",
+                              input=read_csv(str(inputs)) if inputs.is_file() else None)
+        assert validate_result(result, ref, opt["StartTime"], opt["StopTime"]) is None
+        if kind == "me":
+            continue   # fmpy's own solver: the band above is the rules' check
+        rows = np.searchsorted(result["time"], ref["time"] - 1e-9)
+        assert np.allclose(result["time"][rows], ref["time"], rtol=0, atol=1e-9)
+        for name in ref.dtype.names[1:]:   # measured: 4.3e-12 of the span (the plant), fmpy interpolates its inputs
+            span = max(1.0, float(np.ptp(ref[name])))
+            assert np.max(np.abs(result[name][rows] - ref[name])) <= 1e-9 * span, name
 
 
 @pytest.mark.parametrize("model", ["QuadrotorPlant", "RiseController"])

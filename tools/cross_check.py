@@ -39,13 +39,18 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 TOOL = "quadrotor-rise-fmu"
 PLATFORMS = ("c-code", "darwin64", "linux32", "linux64", "win32", "win64")   # what the rules (and fmpy's validator) know
-MAX_REF_ROWS = 2001              # keeps _ref.csv well under 1 MB
+MAX_REF_ROWS = 2001              # rows of _ref.csv at most
+MAX_REF_BYTES = 900_000          # the rules allow 1 MB a CSV; a row of n columns takes at most 23 n bytes
 INPUT_INTERVAL = 0.05            # s between the rows of _in.csv
 CC_PROGRAM = {"linux64": "fmuCheck.linux64", "win64": "fmuCheck.win64.exe"}
 
 
 def tool_version() -> str:
     return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+
+
+class CrossCheckError(RuntimeError):
+    """A model whose package cannot be written; the message names the file."""
 
 
 # ------------------------------------------------------------------ the experiments
@@ -85,11 +90,11 @@ class Experiment:
 def experiment(md) -> Experiment:
     default = md.defaultExperiment
     start, stop, step = float(default.startTime or 0.0), float(default.stopTime or 10.0), float(default.stepSize or 1e-3)
-    every = max(1, int(np.ceil((stop - start) / step / (MAX_REF_ROWS - 1))))
     variables = md.modelVariables
-    return Experiment(start, stop, step, every * step,
-                      [v.name for v in variables if v.causality == "input"],
-                      [v.name for v in variables if v.causality == "output"])
+    outputs = [v.name for v in variables if v.causality == "output"]
+    rows = min(MAX_REF_ROWS, MAX_REF_BYTES // (23 * (len(outputs) + 1)))
+    every = max(1, int(np.ceil((stop - start) / step / (rows - 1))))
+    return Experiment(start, stop, step, every * step, [v.name for v in variables if v.causality == "input"], outputs)
 
 
 def input_table(model: str, md, exp: Experiment) -> np.ndarray | None:
@@ -108,6 +113,7 @@ def input_table(model: str, md, exp: Experiment) -> np.ndarray | None:
 def reference(fmu: Path, md, exp: Experiment, inputs: np.ndarray | None) -> np.ndarray:
     """Our fixed-step run: inputs at t_k (linear in the table), doStep(t_k, step); a row every interval."""
     from fmpy import extract
+    from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Slave
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(str(fmu))
@@ -135,6 +141,8 @@ def reference(fmu: Path, md, exp: Experiment, inputs: np.ndarray | None) -> np.n
             if (k + 1) % every == 0 or k + 1 == n:
                 rows.append([exp.start + (k + 1) * exp.step] + slave.getReal(out_vrs))
         slave.terminate()
+    except FMICallException as error:
+        raise CrossCheckError(f"{fmu}: the reference run stopped at t = {rows[-1][0] if rows else exp.start} s: {error}") from None
     finally:
         slave.freeInstance()
         shutil.rmtree(unzipdir, ignore_errors=True)
@@ -219,6 +227,8 @@ def write_model(fmu: Path, out: Path) -> list[Path]:
         if inputs is not None:
             write_csv(folder / f"{model}_in.csv", exp.inputs, inputs)
         write_csv(folder / f"{model}_ref.csv", exp.outputs, ref)
+        if (folder / f"{model}_ref.csv").stat().st_size >= 1e6:
+            raise CrossCheckError(f"{folder / f'{model}_ref.csv'}: 1 MB or more, which the rules do not allow")
         (folder / f"{model}_ref.opt").write_text(opt_text(exp))
         name, text = compliance_script(model, platform, exp, inputs is not None)
         (folder / name).write_text(text)
@@ -237,9 +247,13 @@ def main(argv: list[str] | None = None) -> int:
     if not fmus:
         print(f"cross_check: error: {args.fmu_dir}: no .fmu files; build them with `python build.py`", file=sys.stderr)
         return 2
-    for fmu in fmus:
-        for folder in write_model(fmu, args.out):
-            print(f"wrote {folder.relative_to(args.out)}")
+    try:
+        for fmu in fmus:
+            for folder in write_model(fmu, args.out):
+                print(f"wrote {folder.relative_to(args.out)}")
+    except CrossCheckError as error:
+        print(f"cross_check: error: {error}", file=sys.stderr)
+        return 1
     return 0
 
 
