@@ -23,6 +23,7 @@
 // The inputs are set in initialisation mode at START and, at each
 // communication point, after the row is written and before the doSteps (as
 // fmpy's simulate_fmu and tools/cross_check.py apply an _in.csv).
+//
 // OUT.csv has "time" and the recorded columns, one row per communication
 // point, printed with 17 significant digits by mingw-w64's own printf (exact
 // to the bit). Exit status 0 when the run ends well, 1 when an FMU refuses a
