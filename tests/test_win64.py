@@ -72,37 +72,34 @@ def read_trajectory(path: Path) -> tuple[list[str], np.ndarray]:
     return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
-@pytest.fixture(scope="module")
-def wine_run(fmu_paths: dict[str, Path]) -> tuple[list[str], np.ndarray]:
-    require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
-    require_wine()
-    out = ROOT / "build" / "win64" / "paper-wine.csv"
-    result = subprocess.run([sys.executable, str(ROOT / "tools" / "wine_importer.py"), str(ROOT / "scenarios" / "paper.toml"),
-                             str(out), "--fmu-dir", str(fmu_paths[MODELS[0]].parent)],
-                            capture_output=True, text=True, cwd=ROOT)
-    assert result.returncode == 0, result.stderr
-    return read_trajectory(out)
-
-
-def test_paper_loop_under_wine_matches_linux64_to_the_last_bits_of_libm(wine_run, fmu_paths) -> None:
+# The paper's run, and one in rotor mode with a rotor failure (Integer parameters,
+# the mixer, saturation and motor lag, an integrator event at t_fail).
+@pytest.mark.parametrize("name", ["paper", "rotor-loss"])
+def test_loop_under_wine_matches_linux64_to_the_last_bits_of_libm(fmu_paths, name: str) -> None:
     from cosim.master import Simulator
     from cosim.run import load_scenario
-    header, wine = wine_run
-    scenario = load_scenario(ROOT / "scenarios" / "paper.toml", fmu_dir=fmu_paths[MODELS[0]].parent)
-    with Simulator(fmu_paths[MODELS[0]].parent) as sim:
+    require(build.MINGW_CC, "gcc-mingw-w64-x86-64")
+    require_wine()
+    fmu_dir, out = fmu_paths[MODELS[0]].parent, ROOT / "build" / "win64" / f"{name}-wine.csv"
+    result = subprocess.run([sys.executable, str(ROOT / "tools" / "wine_importer.py"), str(ROOT / "scenarios" / f"{name}.toml"),
+                             str(out), "--fmu-dir", str(fmu_dir)], capture_output=True, text=True, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    header, wine = read_trajectory(out)
+    scenario = load_scenario(ROOT / "scenarios" / f"{name}.toml", fmu_dir=fmu_dir)
+    with Simulator(fmu_dir) as sim:
         linux = sim.run(scenario)
     assert linux.status == "OK" and wine.shape == linux.data.shape == (40001, len(linux.columns))
     assert sorted(header) == sorted(linux.columns)
     assert np.array_equal(wine[:, 0], linux.time)
-    wine = wine[:, [header.index(name) for name in linux.columns]]
-    # The two runs differ only where mingw-w64's sin, cos or log (statically linked)
-    # round the last bit differently from glibc's: measured 2.8e-14 N in u_z
-    # (1 ulp of 100 N), 5.6e-17 rad in the errors (README, "Windows").
-    for name in (c for c in linux.columns if c.startswith("plant.d[")):   # the noise calls no libm function but sqrt
-        assert np.array_equal(wine[:, linux.columns.index(name)], linux.column(name)), name
-    for j, name in enumerate(linux.columns[1:], 1):
+    wine = wine[:, [header.index(c) for c in linux.columns]]
+    # The two runs differ only where mingw-w64's sin and cos (statically linked) round
+    # the last bit differently from glibc's: measured 2.8e-14 N in u_z (1 ulp of 100 N),
+    # 5.6e-17 rad in the errors (README, "In a Windows tool").
+    for c in (c for c in linux.columns if c.startswith("plant.d[")):   # the noise calls no libm function but sqrt
+        assert np.array_equal(wine[:, linux.columns.index(c)], linux.column(c)), c
+    for j, c in enumerate(linux.columns[1:], 1):
         scale = max(1.0, float(np.max(np.abs(linux.data[:, j]))))
-        assert np.max(np.abs(wine[:, j] - linux.data[:, j])) <= 1e-12 * scale, name
+        assert np.max(np.abs(wine[:, j] - linux.data[:, j])) <= 1e-12 * scale, c
 
 
 def test_wine_importer_refuses_a_bad_plan_with_the_line(tmp_path: Path) -> None:
