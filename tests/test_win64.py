@@ -144,3 +144,12 @@ def test_readme_lists_each_fmus_platforms_versions_and_interfaces(fmu_paths: dic
         if any(n.startswith("sources/") for n in names):
             found.add("C sources")
         assert (version, interface, platforms) == (md.fmiVersion, ", ".join(interfaces), found), model
+
+
+def test_a_missing_tool_fails_under_ci_and_skips_elsewhere(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("CI", "true")
+    with pytest.raises(pytest.fail.Exception, match="no-such-cross-gcc not found: install the Debian package pkg"):
+        require("no-such-cross-gcc", "pkg")
+    monkeypatch.delenv("CI")
+    with pytest.raises(pytest.skip.Exception, match="no-such-cross-gcc not found"):
+        require("no-such-cross-gcc", "pkg")
