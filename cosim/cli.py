@@ -28,11 +28,19 @@ def _verify(args: argparse.Namespace) -> int:
     from .verify import table, verify_scenario, write_json
     path = Path(args.scenario)
     scenario = load_scenario(path, args.set)
-    verification = verify_scenario(scenario)
+    from .beta_sweep import parse_beta_values
+    values = parse_beta_values(args.beta_values) if args.beta_sweep or args.beta_values else None
+    verification = verify_scenario(scenario, reading=args.norm)
     out = Path(args.out) if args.out else Path("results") / path.stem
     write_json(verification, out / "verify.json")
     print(table(verification))
     print(f"wrote verify.json to {out}/")
+    if args.beta_sweep:
+        from .beta_sweep import beta_sweep, sweep_table, write_sweep
+        sweep = beta_sweep(scenario, verification.report, values)
+        write_sweep(sweep, out / "beta_sweep.json")
+        print(sweep_table(sweep))
+        print(f"wrote beta_sweep.json to {out}/")
     return EXIT_OK if verification.holds else EXIT_FAILED
 
 
@@ -73,11 +81,20 @@ def build_parser() -> argparse.ArgumentParser:
     verify = sub.add_parser("verify", help="check Theorem 1's conditions (11), (19), Assumptions 1-4 for a scenario",
                             description="Derive epsilon, zeta_Nd, zeta_Nddot and the bound (19) on beta with CasADi "
                                         "for one scenario, simulate it for Assumptions 1 and 3, print a table and "
-                                        "write verify.json. Exit 0 when every condition holds, 1 when one fails, "
+                                        "write verify.json. Exit 0 when every checked condition holds, 1 when "
+                                        "one fails (k1 large enough and w(0) in S are not checked, and say so), "
                                         "2 on bad input.")
     verify.add_argument("scenario", help="scenario file, e.g. scenarios/smooth-disturbance.toml")
     verify.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario file name without .toml>)")
     verify.add_argument("--set", metavar="NAME=VALUE", action="append", default=[], help="as for run")
+    verify.add_argument("--norm", choices=("per-channel", "euclidean"), default="per-channel",
+                        help="the reading of (19)'s norms that decides: per channel with each b_i (default) or "
+                             "the Euclidean norm of the 4-vector, as the paper writes it; the other is reported")
+    verify.add_argument("--beta-sweep", action="store_true",
+                        help="also simulate with beta = c (1, 1, 1, 1) over a grid of c and report the smallest "
+                             "c with which the run still converges, next to (19)'s bound: beta_sweep.json")
+    verify.add_argument("--beta-values", metavar="C1,C2,...",
+                        help="the grid of --beta-sweep (default 0.05, 0.10, ... up to max(1, 1.25 x (19)'s bound))")
     verify.set_defaults(handler=_verify)
     campaign = sub.add_parser("campaign", help="many runs of one scenario on Dask: runs.csv/.parquet, maps, summary",
                               description="Expand a campaign file (grids and seeded samples over scenario values) "

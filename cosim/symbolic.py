@@ -230,6 +230,10 @@ _FDOT_XD = ca.substitute(_FDOT, ca.vertcat(_x, _xdot, _xddot), ca.vertcat(*_XD[:
 _ND = _D[1] + _FDOT_XD - _XD[3]
 _ND_DOT = ca.jacobian(_ND, _t)
 Nd = ca.Function("Nd", [_t, _p, _ref, _dist], [_ND, _ND_DOT], ["t", "p", "ref", "dist"], ["Nd", "Nd_dot"])
+# With Nd's second derivative, the slope of Nd_dot: what turns a sampled sup of |Nd_dot| into an upper bound.
+_ND_DDOT = ca.jacobian(_ND_DOT, _t)
+Nd_rates = ca.Function("Nd_rates", [_t, _p, _ref, _dist], [_ND, _ND_DOT, _ND_DDOT], ["t", "p", "ref", "dist"],
+                       ["Nd", "Nd_dot", "Nd_ddot"])
 
 # N-tilde of Eq. (14): fdot(x) - fdot(x_d) + alpha1 e1'' + alpha2 e2' + e2.
 _E1_DDOT = _xddot - _XD[2]
@@ -278,4 +282,4 @@ rdot_definition = ca.Function("rdot_definition",
                               ["t", "x", "xdot", "u", "udot", "p", "b", "ref", "dist", "gains"], ["rdot"])
 
 FUNCTIONS = (f, g_o, g, g_o_dot, fdot, reference, disturbance, accelerations, plant_ode, errors, e2_of,
-             Nd, N_tilde, udot_law, integral_law, integrand, rdot_open_loop, rdot_definition)
+             Nd, Nd_rates, N_tilde, udot_law, integral_law, integrand, rdot_open_loop, rdot_definition)

@@ -4,38 +4,64 @@ Given the plant's and the controller's parameters as plain dicts of
 modelDescription names -> values, this module computes
 
 - epsilon of Assumption 4 from b, both ways the paper can be read (SPEC section 3);
-- zeta_Nd and zeta_Nd_dot per channel, the bounds of Eq. (15) on Nd of Eq. (13),
-  over the controller's parametric reference and the plant's smooth disturbance;
-- the right-hand side of the gain condition (19) against beta, per channel;
-- Assumptions 1 and 3 over a simulated trajectory.
+- zeta_Nd and zeta_Nd_dot, the bounds of Eq. (15) on Nd of Eq. (13), over the
+  controller's parametric reference and the plant's smooth disturbance, each as
+  [sampled maximum, guaranteed upper bound] over the window, per channel and
+  for the Euclidean norm of the 4-vector;
+- the gain condition (19) in both readings of its norms;
+- Assumptions 1 and 3 over a simulated trajectory;
+- the list of Theorem 1's conditions, each holds / fails / holds on [0, T]
+  only / not checked, which is what a verdict may claim.
 
 Everything is returned as plain dataclasses whose ``to_dict()`` is JSON-ready;
 nothing is printed here, a CLI formats the table.
 
-Reading of the seed's garbled text (SPEC section 3):
+Readings of the seed's garbled text (SPEC sections 3 and 3b):
 (11) reads 1 - eps <= ||Delta_g||_i_inf <= 1 + eps; for the diagonal Delta_g the
 induced infinity norm is max_i |b_i|. The proof's step r' Delta_g r >=
 (1 - eps)|r|^2 needs instead min_i b_i >= 1 - eps. (19) reads
-beta > (zeta_Nd + zeta_Nd_dot / alpha2) / (1 - eps), applied per channel since
-beta and alpha2 are diagonal. The verdict uses the proof's epsilon.
+beta > (zeta_Nd + zeta_Nd_dot / alpha2) / (1 - eps). Its norms can be read
+
+- per channel (READING_CHANNEL): beta, alpha2 and Delta_g are diagonal, so the
+  proof's lemma goes through component by component, and channel i needs
+  beta_i > (zeta_Nd,i + zeta_Nd_dot,i / alpha2_i) / b_i, the tightest form;
+- Euclidean (READING_EUCLIDEAN), as the paper writes it: zeta_Nd = sup |Nd(t)|_2,
+  zeta_Nd_dot = sup |Nd_dot(t)|_2, and min_i beta_i > (zeta_Nd + zeta_Nd_dot /
+  min_i alpha2_i) / (1 - eps) with the proof's eps.
+
+The verdict uses the reading it is given and reports the other.
+
+Sound suprema: a sampled maximum of |s| can only underestimate sup |s|, the
+wrong direction for a sufficient condition. Between two samples t_k, t_k+1,
+|s(t)| <= (|s(t_k)| + |s(t_k+1)| + L_k (t_k+1 - t_k)) / 2 where L_k bounds |s'|
+on [t_k, t_k+1]; L_k is an interval enclosure (cosim.interval) of s' over
+that interval, s' from CasADi (Nd_dot, and Nd_ddot = jacobian of Nd_dot), and
+|s(t_k)| is enclosed the same way, rounding included. The excess over the true
+sup is of order |s''| h^2.
 """
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from cosim import interval
 from cosim import symbolic as sym
 
 Values = Mapping[str, object]
 
-# Points per period of the fastest component, so that a sampled sup of a
-# sinusoid is below the true sup by at most 1 - cos(pi / 200) ~ 1.2e-4 relative.
+# Points per period of the fastest component: the gap between the sampled maximum
+# and the guaranteed bound shrinks with the square of the spacing.
 SAMPLES_PER_PERIOD = 200
+READING_CHANNEL, READING_EUCLIDEAN = "per-channel", "euclidean"
+READINGS = (READING_CHANNEL, READING_EUCLIDEAN)
+EUCLIDEAN = "|.|_2"
 NO_NOISE_BOUND = ("no bound exists: Gaussian noise (sigma_d > 0) is a held random sample, so d(t) is not "
                   "differentiable and its derivative is unbounded; Assumption 2 fails and (15) has no zeta")
+HOLDS, FAILS, NOT_CHECKED = "holds", "fails", "not checked"
+ON_RUN_ONLY = "holds on [0, T] only; fails as t -> infinity"
 
 
 @dataclass(frozen=True)
@@ -54,12 +80,20 @@ class Epsilon:
 
 
 @dataclass(frozen=True)
+class Sup:
+    """A supremum over the window: the sampled maximum (a lower bound) and a guaranteed upper bound."""
+
+    lower: float
+    upper: float
+
+
+@dataclass(frozen=True)
 class ChannelBound:
-    """zeta_Nd and zeta_Nd_dot of one channel; None with a reason when no bound exists."""
+    """zeta_Nd and zeta_Nd_dot of one channel (or of the Euclidean norm); None with a reason when none exists."""
 
     channel: str
-    zeta_Nd: float | None
-    zeta_Nd_dot: float | None
+    zeta_Nd: Sup | None
+    zeta_Nd_dot: Sup | None
     reason: str | None = None
 
     def to_dict(self) -> dict:
@@ -68,16 +102,24 @@ class ChannelBound:
 
 @dataclass(frozen=True)
 class BetaCheck:
-    """(19) for one channel: beta > (zeta_Nd + zeta_Nd_dot / alpha2) / (1 - eps)."""
+    """(19) in one reading, for one channel or for the Euclidean norm.
+
+    rhs is with the guaranteed upper bounds (the verdict), rhs_sampled with the
+    sampled maxima (what a sampled sup would have decided); rhs_eps and rhs_norm
+    are the per-channel figures with one eps for all channels, the proof's and
+    (11)'s, for comparison."""
 
     channel: str
     beta: float
     alpha2: float
-    rhs: float | None          # with the proof's eps (the verdict)
-    rhs_norm: float | None     # with the eps of (11) as written, for comparison
-    margin: float | None       # beta - rhs
+    lower_gain: float | None    # b_i (per channel) or 1 - eps (Euclidean): what divides
+    rhs: float | None
+    rhs_sampled: float | None
+    margin: float | None        # beta - rhs
     holds: bool
     reason: str | None = None
+    rhs_eps: float | None = None
+    rhs_norm: float | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -92,6 +134,20 @@ class AssumptionCheck:
     value: float
     limit: float | None
     note: str
+    on_run_only: bool = False   # holds over the run, provably fails as t -> infinity
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Condition:
+    """One of Theorem 1's conditions as the verdict states it. decides: counted in the exit status."""
+
+    name: str
+    status: str                 # HOLDS, FAILS, ON_RUN_ONLY, NOT_CHECKED
+    detail: str
+    decides: bool = True
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -99,34 +155,43 @@ class AssumptionCheck:
 
 @dataclass(frozen=True)
 class Report:
-    """All of Theorem 1's conditions for one scenario; ``holds`` iff each one does."""
+    """All of Theorem 1's conditions for one scenario; ``holds`` iff none that is checked fails."""
 
     epsilon: Epsilon
     bounds: list[ChannelBound]
     beta: list[BetaCheck]
+    euclidean_bound: ChannelBound
+    euclidean: BetaCheck
+    reading: str = READING_CHANNEL
     assumptions: list[AssumptionCheck] = field(default_factory=list)
     horizon: float = 0.0
+    window: float = 0.0
     note: str = ""
 
     @property
+    def conditions(self) -> list[Condition]:
+        return conditions(self)
+
+    @property
     def failures(self) -> list[str]:
-        """One sentence per condition that fails, for the exit status and the table."""
-        out = []
-        if not self.epsilon.proof_holds:
-            out.append(f"Assumption 4: no eps in (0, 1) with 1 - eps <= min b_i ({min(self.epsilon.b):g}).")
-        out += [f"(19) {c.channel}: " + (c.reason or f"beta = {c.beta:g} <= {c.rhs:g}")
-                for c in self.beta if not c.holds]
-        out += [f"{a.name}: {a.note}" for a in self.assumptions if not a.holds]
-        return out
+        """One sentence per checked condition that fails, for the exit status and the table."""
+        return [f"{c.name}: {c.detail}" for c in self.conditions if c.decides and c.status == FAILS]
+
+    @property
+    def not_checked(self) -> list[str]:
+        return [c.name for c in self.conditions if c.status == NOT_CHECKED]
 
     @property
     def holds(self) -> bool:
         return not self.failures
 
     def to_dict(self) -> dict:
-        return {"holds": self.holds, "failures": self.failures, "horizon": self.horizon, "note": self.note,
+        return {"holds": self.holds, "failures": self.failures, "not_checked": self.not_checked,
+                "reading": self.reading, "horizon": self.horizon, "window": self.window, "note": self.note,
+                "conditions": [c.to_dict() for c in self.conditions],
                 "epsilon": self.epsilon.to_dict(), "bounds": [c.to_dict() for c in self.bounds],
-                "beta": [c.to_dict() for c in self.beta],
+                "beta": [c.to_dict() for c in self.beta], "euclidean_bound": self.euclidean_bound.to_dict(),
+                "euclidean": self.euclidean.to_dict(),
                 "assumptions": [a.to_dict() for a in self.assumptions]}
 
 
@@ -153,23 +218,25 @@ def epsilon_from_b(b: Sequence[float]) -> Epsilon:
 
 # ----------------------------------------------------------------- zeta_Nd, zeta_Nd_dot
 
-def time_grid(controller: Values, plant: Values, horizon: float) -> np.ndarray:
-    """A grid over [0, horizon] fine enough for the fastest reference or disturbance component."""
+def time_grid(controller: Values, plant: Values, horizon: float,
+              samples_per_period: int = SAMPLES_PER_PERIOD) -> np.ndarray:
+    """A grid over [0, horizon] with samples_per_period points per period of the fastest
+    reference or disturbance component (and at least 2001 points)."""
     ref = sym.reference_vector(controller)
     dist = sym.disturbance_vector(plant)
     n = sym.N_DOF * sym.N_SIN
     omegas = [abs(w) for w in ref[3 * sym.N_DOF:4 * sym.N_DOF]]
     omegas += [2 * math.pi * abs(fq) for a, fq in zip(dist[:n], dist[n:2 * n]) if a != 0]
     fastest = max(omegas + [2 * math.pi / max(horizon, 1e-9)])
-    step = 2 * math.pi / fastest / SAMPLES_PER_PERIOD
+    step = 2 * math.pi / fastest / samples_per_period
     return np.linspace(0.0, horizon, max(2001, int(math.ceil(horizon / step)) + 1))
 
 
 def bound_window(plant: Values, controller: Values, horizon: float) -> float:
-    """The window of the sampled sup: the run's horizon, or two periods of the
-    slowest reference or disturbance component if that is longer, since (15)
-    bounds Nd for all t >= 0, not over the run only (the paper's attitude
-    reference has a 62.8 s period, longer than its 40 s run)."""
+    """The window of the sups: the run's horizon, or two periods of the slowest
+    reference or disturbance component if that is longer, since (15) bounds Nd
+    for all t >= 0, not over the run only (the paper's attitude reference has a
+    62.8 s period, longer than its 40 s run)."""
     ref = sym.reference_vector(controller)
     dist = sym.disturbance_vector(plant)
     n = sym.N_DOF * sym.N_SIN
@@ -179,18 +246,95 @@ def bound_window(plant: Values, controller: Values, horizon: float) -> float:
     return max([float(horizon)] + [2 * p for p in periods])
 
 
-def nd_samples(plant: Values, controller: Values, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Nd (13) and its time derivative on a time grid, shape (len(t), 4) each.
+def _arguments(plant: Values, controller: Values) -> list[np.ndarray]:
+    """Nd's parameters: the plant's true f (Nd is a property of the plant along the
+    desired motion), the controller's reference, the plant's sum of sinusoids."""
+    return [sym.physical_vector(plant, "QuadrotorPlant"), sym.reference_vector(controller),
+            sym.disturbance_vector(plant)]
 
-    f is the plant's true f (Nd is a property of the plant along the desired
-    motion); the reference is the controller's; d is the plant's sum of sinusoids.
-    """
-    p = sym.physical_vector(plant, "QuadrotorPlant")
-    ref = sym.reference_vector(controller)
-    dist = sym.disturbance_vector(plant)
-    nd_map = sym.Nd.map(len(t))
-    nd, nd_dot = nd_map(t.reshape(1, -1), p, ref, dist)
+
+def nd_samples(plant: Values, controller: Values, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Nd (13) and its time derivative on a time grid, shape (len(t), 4) each."""
+    nd, nd_dot = sym.Nd.map(len(t))(t.reshape(1, -1), *_arguments(plant, controller))
     return np.asarray(nd).T, np.asarray(nd_dot).T
+
+
+@dataclass(frozen=True)
+class NdEnclosure:
+    """Over K intervals [lo_k, hi_k]: |Nd| and |Nd_dot| at both ends, as (lower, upper) magnitudes of
+    their enclosures, and upper bounds of |Nd_dot|, |Nd_ddot| over each interval; each (4, K)."""
+
+    ends: list[tuple[np.ndarray, np.ndarray]]     # [Nd at lo, Nd at hi, Nd_dot at lo, Nd_dot at hi]
+    slopes: list[np.ndarray]                      # [|Nd_dot|, |Nd_ddot|] over the interval
+
+
+def enclose_nd(args: list[np.ndarray], lo: np.ndarray, hi: np.ndarray) -> NdEnclosure:
+    """Interval enclosures of Nd, Nd_dot, Nd_ddot at the ends and over the intervals, in one pass."""
+    k = len(lo)
+    boxes = [(np.concatenate([lo, hi, lo])[None, :], np.concatenate([lo, hi, hi])[None, :])] + [(a, a) for a in args]
+    nd, nd_dot, nd_ddot = interval.enclose(sym.Nd_rates, boxes)
+    ends = [_magnitudes(e, part, k) for e in (nd, nd_dot) for part in (0, 1)]
+    return NdEnclosure(ends, [interval.magnitude(e)[:, 2 * k:] for e in (nd_dot, nd_ddot)])
+
+
+def _magnitudes(e: interval.Interval, part: int, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """(min, max) of |v| over the enclosures of one block of k boxes."""
+    lo, hi = (a[:, part * k:(part + 1) * k] for a in e)
+    return np.where((lo <= 0) & (hi >= 0), 0.0, np.minimum(np.abs(lo), np.abs(hi))), interval.magnitude((lo, hi))
+
+
+# A signal of the enclosure: (|s| at lo, |s| at hi, slope bound), each ((lower, upper) | upper, (K,)).
+Signal = Callable[[NdEnclosure], tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray], np.ndarray]]
+
+
+def channel_signal(which: int, i: int) -> Signal:
+    """|Nd_i| (which = 0) or |Nd_dot_i| (which = 1)."""
+    def signal(e: NdEnclosure):
+        (a_lo, a_hi), (b_lo, b_hi) = e.ends[2 * which], e.ends[2 * which + 1]
+        return (a_lo[i], a_hi[i]), (b_lo[i], b_hi[i]), e.slopes[which][i]
+    return signal
+
+
+def euclidean_signal(which: int) -> Signal:
+    """|Nd|_2 (which = 0) or |Nd_dot|_2 (which = 1): norms of the componentwise magnitudes."""
+    def signal(e: NdEnclosure):
+        norm = lambda a: np.linalg.norm(a, axis=0)   # noqa: E731 - over the channel axis
+        (a_lo, a_hi), (b_lo, b_hi) = e.ends[2 * which], e.ends[2 * which + 1]
+        return (norm(a_lo), norm(a_hi)), (norm(b_lo), norm(b_hi)), norm(e.slopes[which])
+    return signal
+
+
+REFINE_ROUNDS = 12         # bisections of the intervals that could still hold the sup
+REFINE_RTOL = 1e-6         # stop when no interval's bound exceeds the best sample by more than this
+REFINE_ATOL = 1e-12        # ... or by more than this (units of the signal): a signal that is 0 needs no refining
+REFINE_MAX_INTERVALS = 200_000
+
+
+def sup_bound(signal: Signal, args: list[np.ndarray], t: np.ndarray, first: NdEnclosure | None = None) -> Sup:
+    """[max sample, guaranteed upper bound] of sup |s| over [t_0, t_N].
+
+    On [lo, hi], |s| <= (|s(lo)| + |s(hi)| + L (hi - lo)) / 2 with L >= |s'| there. Intervals whose
+    bound exceeds the best sample by more than REFINE_RTOL are bisected (branch and bound), so the
+    gap closes near the sup while elsewhere the grid stays as it is. first: enclose_nd over t's
+    intervals, when the caller has it already.
+    """
+    lo, hi = t[:-1], t[1:]
+    (a_lo, a_hi), (b_lo, b_hi), slope = signal(first or enclose_nd(args, lo, hi))
+    lower = float(max(a_lo.max(), b_lo.max()))
+    settled = -math.inf
+    for _ in range(REFINE_ROUNDS + 1):
+        bound = 0.5 * (a_hi + b_hi + slope * (hi - lo))
+        open_ = bound > lower * (1 + REFINE_RTOL) + REFINE_ATOL
+        settled = max([settled] + ([float(bound[~open_].max())] if (~open_).any() else []))
+        if not open_.any() or 2 * open_.sum() > REFINE_MAX_INTERVALS:
+            break
+        lo, hi = lo[open_], hi[open_]
+        mid = 0.5 * (lo + hi)
+        lo, hi = np.concatenate([lo, mid]), np.concatenate([mid, hi])
+        (a_lo, a_hi), (b_lo, b_hi), slope = signal(enclose_nd(args, lo, hi))
+        lower = max(lower, float(max(a_lo.max(), b_lo.max())))
+    upper = max(settled, float(bound[open_].max()) if open_.any() else -math.inf)
+    return Sup(lower, float(np.nextafter(upper, math.inf)))
 
 
 def noisy_channels(plant: Values) -> list[bool]:
@@ -198,27 +342,39 @@ def noisy_channels(plant: Values) -> list[bool]:
     return [s > 0 for s in sym.channel_vector(plant, "sigma_d", "QuadrotorPlant")]
 
 
-def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0) -> list[ChannelBound]:
-    """zeta_Nd, zeta_Nd_dot per channel as sampled sups of |Nd_i|, |Nd_dot_i| over bound_window().
+@dataclass(frozen=True)
+class NdBounds:
+    channels: list[ChannelBound]
+    euclidean: ChannelBound
+    window: float
 
-    A sampled sup is a lower estimate of the true sup (by ~1e-4 relative at the
-    grid's 200 points per period); with periodic terms a window of two slowest
-    periods gives the sup over all t >= 0 (approached, not attained, when the
-    periods are incommensurate). Channels with Gaussian noise
-    get no number: the bound does not exist.
+
+def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
+              grid: np.ndarray | None = None) -> NdBounds:
+    """zeta_Nd, zeta_Nd_dot per channel and for the Euclidean norm, each [sampled max, guaranteed upper bound]
+    over bound_window() (or over the given grid's span).
+
+    With periodic terms a window of two slowest periods covers all t >= 0 when
+    the periods are commensurate; when they are not, the sup over all t >= 0 is
+    approached, not attained, and the bounds hold for every t in the window.
+    Channels with Gaussian noise get no number: the bound does not exist.
     """
+    window = bound_window(plant, controller, horizon) if grid is None else float(grid[-1] - grid[0])
     if _reference_from_inputs(controller):
         reason = "the reference comes from the controller's inputs (reference = 1): its derivatives are unknown here"
-        return [ChannelBound(c, None, None, reason) for c in sym.CHANNELS]
-    t = time_grid(controller, plant, bound_window(plant, controller, horizon))
-    nd, nd_dot = nd_samples(plant, controller, t)
-    out = []
-    for i, (channel, noisy) in enumerate(zip(sym.CHANNELS, noisy_channels(plant))):
-        if noisy:
-            out.append(ChannelBound(channel, None, None, NO_NOISE_BOUND))
-        else:
-            out.append(ChannelBound(channel, float(np.max(np.abs(nd[:, i]))), float(np.max(np.abs(nd_dot[:, i])))))
-    return out
+        return NdBounds([ChannelBound(c, None, None, reason) for c in sym.CHANNELS],
+                        ChannelBound(EUCLIDEAN, None, None, reason), window)
+    t = time_grid(controller, plant, window) if grid is None else np.asarray(grid, dtype=float)
+    args = _arguments(plant, controller)
+    noisy = noisy_channels(plant)
+    first = enclose_nd(args, t[:-1], t[1:])
+    sup = lambda signal: sup_bound(signal, args, t, first)   # noqa: E731
+    out = [ChannelBound(c, None, None, NO_NOISE_BOUND) if noisy[i] else
+           ChannelBound(c, sup(channel_signal(0, i)), sup(channel_signal(1, i))) for i, c in enumerate(sym.CHANNELS)]
+    if any(noisy):
+        return NdBounds(out, ChannelBound(EUCLIDEAN, None, None, NO_NOISE_BOUND), window)
+    euclid = ChannelBound(EUCLIDEAN, sup(euclidean_signal(0)), sup(euclidean_signal(1)))
+    return NdBounds(out, euclid, window)
 
 
 def _reference_from_inputs(controller: Values) -> bool:
@@ -227,28 +383,41 @@ def _reference_from_inputs(controller: Values) -> bool:
 
 # ----------------------------------------------------------------- (19)
 
-def _rhs(bound: ChannelBound, alpha2: float, eps: float) -> float | None:
-    if bound.zeta_Nd is None or bound.zeta_Nd_dot is None or eps >= 1.0:
+def _rhs(bound: ChannelBound, alpha2: float, divisor: float, which: str = "upper") -> float | None:
+    if bound.zeta_Nd is None or bound.zeta_Nd_dot is None or divisor <= 0.0:
         return None
-    return float((bound.zeta_Nd + bound.zeta_Nd_dot / alpha2) / (1.0 - eps))
+    return float((getattr(bound.zeta_Nd, which) + getattr(bound.zeta_Nd_dot, which) / alpha2) / divisor)
+
+
+def _check(bound: ChannelBound, beta: float, alpha2: float, divisor: float, **extra: float | None) -> BetaCheck:
+    rhs = _rhs(bound, alpha2, divisor)
+    if rhs is None:
+        reason = bound.reason or "no eps in (0, 1): 1 - eps would be <= 0"
+        return BetaCheck(bound.channel, beta, alpha2, divisor, None, None, None, False,
+                         "cannot be established: " + reason, **extra)
+    return BetaCheck(bound.channel, beta, alpha2, divisor, rhs, _rhs(bound, alpha2, divisor, "lower"),
+                     beta - rhs, bool(beta > rhs), **extra)
 
 
 def beta_condition(bounds: Sequence[ChannelBound], epsilon: Epsilon, controller: Values) -> list[BetaCheck]:
-    """(19) per channel with the proof's eps (verdict) and with (11)'s eps (comparison)."""
+    """(19) per channel, divided by each b_i (the tightest per-channel form); with one common eps,
+    the proof's and (11)'s, for comparison."""
     beta = sym.channel_vector(controller, "beta", "RiseController")
     alpha2 = sym.channel_vector(controller, "alpha2", "RiseController")
     out = []
     for i, bound in enumerate(bounds):
-        rhs = _rhs(bound, alpha2[i], epsilon.eps_proof)
-        rhs_norm = _rhs(bound, alpha2[i], epsilon.eps_norm)
-        if rhs is None:
-            reason = bound.reason or "no eps in (0, 1): 1 - eps would be <= 0"
-            out.append(BetaCheck(bound.channel, float(beta[i]), float(alpha2[i]), None, rhs_norm, None, False,
-                                 "cannot be established: " + reason))
-        else:
-            out.append(BetaCheck(bound.channel, float(beta[i]), float(alpha2[i]), rhs, rhs_norm,
-                                 float(beta[i] - rhs), bool(beta[i] > rhs)))
+        rhs_eps = _rhs(bound, alpha2[i], 1.0 - epsilon.eps_proof)
+        rhs_norm = _rhs(bound, alpha2[i], 1.0 - epsilon.eps_norm)
+        out.append(_check(bound, float(beta[i]), float(alpha2[i]), float(epsilon.b[i]),
+                          rhs_eps=rhs_eps, rhs_norm=rhs_norm))
     return out
+
+
+def euclidean_condition(bound: ChannelBound, epsilon: Epsilon, controller: Values) -> BetaCheck:
+    """(19) as written, with vector norms: min beta_i > (zeta_Nd + zeta_Nd_dot / min alpha2_i) / (1 - eps)."""
+    beta = sym.channel_vector(controller, "beta", "RiseController")
+    alpha2 = sym.channel_vector(controller, "alpha2", "RiseController")
+    return _check(bound, float(beta.min()), float(alpha2.min()), 1.0 - epsilon.eps_proof)
 
 
 # ----------------------------------------------------------------- Assumptions 1 and 3
@@ -296,24 +465,76 @@ def _assumption_3(t: np.ndarray, controller: Values, x_d: np.ndarray | None,
     note = f"zeta_4 = {zeta4:.4g} (sampled sup of |x_d|, |x_d_dot|, |x_d_ddot| over the run)"
     ramps = [c for c, r in zip(sym.CHANNELS, rates) if r != 0]
     if ramps:
-        note += f"; the ramp in {', '.join(ramps)} makes x_d unbounded as t -> infinity, so it holds on the run only"
-    return AssumptionCheck("Assumption 3", holds, zeta4, None, note)
+        note += (f"; the ramp in {', '.join(ramps)} makes x_d unbounded as t -> infinity (f and g_o do not "
+                 f"depend on it, but the assumption as stated fails)")
+    return AssumptionCheck("Assumption 3", holds, zeta4, None, note, on_run_only=bool(ramps) and holds)
+
+
+# ----------------------------------------------------------------- the verdict's conditions
+
+K1_NOT_CHECKED = ("the paper gives no threshold: it depends on rho of (15) and lambda_s, which are not "
+                  "computed; the simulation shows the gains at work, it does not prove them large enough")
+W0_NOT_CHECKED = ("S is defined through rho^-1 of (15), which is not computed; the paper gives no set to "
+                  "check w(0) against")
+
+
+def _status(ok: bool) -> str:
+    return HOLDS if ok else FAILS
+
+
+def _beta_detail(checks: Sequence[BetaCheck]) -> str:
+    failed = [c for c in checks if not c.holds]
+    if not failed:
+        return "; ".join(f"{c.channel}: beta {c.beta:g} > rhs {c.rhs:.4g}" for c in checks)
+    return "; ".join(f"{c.channel}: " + (c.reason or f"beta {c.beta:g} <= rhs {c.rhs:.4g}") for c in failed)
+
+
+def conditions(report: Report) -> list[Condition]:
+    """Theorem 1's hypotheses, each as the verdict may state it: checked (holds / fails / holds on
+    the run only) or not checked. The (19) reading not chosen is listed with decides = False."""
+    out = [_assumption(a) for a in report.assumptions if a.name == "Assumption 1"]
+    noisy = any(b.reason == NO_NOISE_BOUND for b in report.bounds)
+    out.append(Condition("Assumption 2", _status(not noisy),
+                         NO_NOISE_BOUND if noisy else "d is a sum of sinusoids: bounded, with bounded derivatives"))
+    out += [_assumption(a) for a in report.assumptions if a.name == "Assumption 3"]
+    e = report.epsilon
+    out.append(Condition("Assumption 4", _status(e.proof_holds),
+                         f"eps = {e.eps_proof:.4g} (proof: min b_i = {min(e.b):g}); "
+                         f"(11) as written (max b_i): eps = {e.eps_norm:.4g} [{'holds' if e.norm_holds else 'fails'}]"))
+    channel = Condition(f"(19) {READING_CHANNEL}", _status(all(c.holds for c in report.beta)), _beta_detail(report.beta),
+                        report.reading == READING_CHANNEL)
+    euclid = Condition(f"(19) {READING_EUCLIDEAN}", _status(report.euclidean.holds), _beta_detail([report.euclidean]),
+                       report.reading == READING_EUCLIDEAN)
+    out += [channel, euclid] if report.reading == READING_CHANNEL else [euclid, channel]
+    out.append(Condition("k1 large enough", NOT_CHECKED, K1_NOT_CHECKED, False))
+    out.append(Condition("w(0) in S", NOT_CHECKED, W0_NOT_CHECKED, False))
+    return out
+
+
+def _assumption(a: AssumptionCheck) -> Condition:
+    return Condition(a.name, ON_RUN_ONLY if a.on_run_only else _status(a.holds), a.note)
 
 
 # ----------------------------------------------------------------- everything
 
 def verify(plant: Values, controller: Values, horizon: float = 40.0,
            t: np.ndarray | None = None, x: np.ndarray | None = None,
-           x_d: np.ndarray | None = None, x_d_dot: np.ndarray | None = None) -> Report:
+           x_d: np.ndarray | None = None, x_d_dot: np.ndarray | None = None,
+           reading: str = READING_CHANNEL) -> Report:
     """Theorem 1's conditions for one scenario; pass a simulated run (t, x) to add Assumptions 1 and 3.
 
-    k1 "large enough" has no computable threshold in the paper (it depends on
-    the unknown rho of (15)), so it is not checked.
+    reading chooses which reading of (19)'s norms decides (READINGS); the other is reported.
+    k1 "large enough" and w(0) in S have no computable threshold in the paper (they depend
+    on the unknown rho of (15)), so they are listed as not checked.
     """
+    if reading not in READINGS:
+        raise ValueError(f"reading {reading!r}: must be one of {', '.join(READINGS)}")
     epsilon = epsilon_from_b(sym.channel_vector(plant, "b", "QuadrotorPlant"))
-    bounds = nd_bounds(plant, controller, horizon)
-    checks = beta_condition(bounds, epsilon, controller)
+    nd = nd_bounds(plant, controller, horizon)
+    checks = beta_condition(nd.channels, epsilon, controller)
+    euclid = euclidean_condition(nd.euclidean, epsilon, controller)
     assumptions = check_assumptions(t, x, controller, x_d, x_d_dot) if t is not None and x is not None else []
-    note = (f"zeta values are sampled sups over [0, {bound_window(plant, controller, horizon):g} s] on a grid of at least "
-            f"{SAMPLES_PER_PERIOD} points per period; k1 'large enough' is not checkable (rho of (15) unknown).")
-    return Report(epsilon, bounds, checks, assumptions, float(horizon), note)
+    note = (f"zeta values are [sampled max, guaranteed upper bound] over [0, {nd.window:g} s] on a grid of at least "
+            f"{SAMPLES_PER_PERIOD} points per period; (19) is decided with the upper bounds.")
+    return Report(epsilon, nd.channels, checks, nd.euclidean, euclid, reading, assumptions, float(horizon),
+                  nd.window, note)

@@ -2,7 +2,9 @@
 
 The scenario is simulated once (Assumptions 1 and 3 are properties of the run);
 epsilon, zeta_Nd, zeta_Nd_dot and (19) come from cosim.theorem, which derives
-them with CasADi from the same parameters the FMUs receive.
+them with CasADi from the same parameters the FMUs receive. The verdict claims
+only what was checked: each condition is listed as holds, fails, holds on the
+run only, or not checked, and the exit status counts the checked ones.
 """
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ from . import theorem
 from .master import RunResult, Simulator
 from .results import _json_safe
 from .scenario import Scenario
-from .text import number
+from .text import number, table as aligned
 
 
 @dataclass
@@ -37,7 +39,9 @@ class Verification:
         return not self.failures
 
 
-def verify_scenario(scenario: Scenario, simulator: Simulator | None = None) -> Verification:
+def verify_scenario(scenario: Scenario, simulator: Simulator | None = None,
+                    reading: str = theorem.READING_CHANNEL) -> Verification:
+    """Simulate the scenario once and check Theorem 1's conditions; reading chooses (19)'s norms."""
     own = simulator is None
     sim = simulator or Simulator()
     try:
@@ -50,7 +54,7 @@ def verify_scenario(scenario: Scenario, simulator: Simulator | None = None) -> V
     x_d_dot = np.column_stack([result.column(f"controller.x_d_dot[{i}]") for i in range(1, 5)])
     external = result.parameters["controller"]["reference"] == 1
     report = theorem.verify(scenario.plant, scenario.controller, scenario.stop_time - scenario.start_time, t, x,
-                            x_d if external else None, x_d_dot if external else None)
+                            x_d if external else None, x_d_dot if external else None, reading)
     if "Assumption 1 violated" in result.message:
         # The plant keeps its last valid state, so the rows never show the violation: its Discard does.
         report = replace(report, assumptions=[
@@ -82,6 +86,73 @@ def _true_x(result: RunResult) -> np.ndarray:
     return np.column_stack([result.column(n) for n in names])
 
 
+def _sup(s: theorem.Sup | None) -> str:
+    return "-" if s is None else f"[{number(s.lower)}, {number(s.upper)}]"
+
+
+def _beta_rows(checks: list[theorem.BetaCheck], bounds: list[theorem.ChannelBound],
+               divisor: str) -> tuple[list[str], list[str]]:
+    """The aligned rows of one reading of (19), and the footnotes of its failures."""
+    reasons: list[str] = []
+    rows = [["channel", "zeta_Nd [sampled, bound]", "zeta_Nddot [sampled, bound]", divisor, "alpha2", "rhs (19)",
+             "sampled rhs", "beta", "margin", "verdict"]]
+    for bound, check in zip(bounds, checks):
+        if check.reason and check.reason not in reasons:
+            reasons.append(check.reason)
+        verdict = "holds" if check.holds else "FAILS" + (f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
+        rows.append([check.channel, _sup(bound.zeta_Nd), _sup(bound.zeta_Nd_dot), number(check.lower_gain),
+                     f"{check.alpha2:g}", number(check.rhs), number(check.rhs_sampled), f"{check.beta:g}",
+                     number(check.margin), verdict])
+    return ["    " + line for line in aligned(rows)], [f"    [{k + 1}] {r}" for k, r in enumerate(reasons)]
+
+
+def _readings(r: theorem.Report) -> list[str]:
+    used = {True: "  <- decides (--norm)", False: "  (reported)"}
+    channel_rows, channel_notes = _beta_rows(r.beta, r.bounds, "b_i")
+    euclid_rows, euclid_notes = _beta_rows([r.euclidean], [r.euclidean_bound], "1 - eps")
+    common = ", ".join(number(c.rhs_eps) for c in r.beta)
+    written = ", ".join(number(c.rhs_norm) for c in r.beta)
+    return ([f"  (19) per channel: beta_i > (zeta_Nd,i + zeta_Nddot,i / alpha2_i) / b_i"
+             f"{used[r.reading == theorem.READING_CHANNEL]}"] + channel_rows + channel_notes +
+            [f"    the same with one eps for all channels: rhs {common} (proof's eps); {written} ((11)'s eps)", "",
+             f"  (19) Euclidean, as written: min beta_i > (sup |Nd|_2 + sup |Nd_dot|_2 / min alpha2_i) / (1 - eps)"
+             f"{used[r.reading == theorem.READING_EUCLIDEAN]}"] + euclid_rows + euclid_notes)
+
+
+def _condition_lines(v: Verification) -> list[str]:
+    shown = {theorem.FAILS: "FAILS"}
+    rows = [[c.name, shown.get(c.status, c.status) + ("" if c.decides or c.status == theorem.NOT_CHECKED else
+                                                      " (reported, not deciding)"), c.detail]
+            for c in v.report.conditions]
+    width = max(len(r[0]) for r in rows)
+    lines = [f"    {name.ljust(width)}  {status}: {detail}" for name, status, detail in rows]
+    lines.append(f"    {'simulation'.ljust(width)}  {v.run_status}" + (f": {v.run_message}" if v.run_message else ""))
+    return lines + [f"    outside the theorem's model: {sentence}" for sentence in v.outside]
+
+
+def verdict(v: Verification) -> str:
+    """One line: what holds or fails among the checked conditions, what the other reading gives,
+    what was not checked, and what the exit status stands for."""
+    r = v.report
+    other = r.euclidean if r.reading == theorem.READING_CHANNEL else None
+    other_text = (f"Euclidean as written: {'holds' if other.holds else 'fails'}"
+                  + (f", rhs {number(other.rhs)} vs beta {other.beta:g}" if other.rhs is not None else "")
+                  if other else f"per channel: {'holds' if all(c.holds for c in r.beta) else 'fails'}")
+    if v.holds:
+        head = f"every checked condition holds, with (19) read {r.reading} ({other_text})"
+    else:
+        failed = [c.channel for c in (r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]) if not c.holds]
+        others = [f for f in v.failures if not f.startswith("(19)")]
+        head = "FAILS: " + " ".join(([f"(19) ({r.reading}) does not hold in {', '.join(failed)}."] if failed else [])
+                                    + others) + f" ({other_text})"
+    partial = [c.name for c in r.conditions if c.status == theorem.ON_RUN_ONLY]
+    tail = f"; not checked: {', '.join(r.not_checked)}"
+    if partial:
+        tail += f"; {', '.join(partial)} holds on [0, {r.horizon:g} s] only"
+    code = 0 if v.holds else 1
+    return f"verdict: {head}{tail}. Exit status {code} reflects the checked conditions only."
+
+
 def table(v: Verification) -> str:
     r = v.report
     e = r.epsilon
@@ -90,35 +161,15 @@ def table(v: Verification) -> str:
              f"  epsilon of (11) as written (induced inf-norm, largest b_i): {number(e.eps_norm)}  "
              f"[{'holds' if e.norm_holds else 'fails'}]",
              f"  epsilon the proof needs (smallest b_i):                    {number(e.eps_proof)}  "
-             f"[{'holds' if e.proof_holds else 'fails'}]  <- used for (19)",
-             "",
-             f"  {'channel':8} {'zeta_Nd':>10} {'zeta_Nddot':>10} {'rhs (19)':>10} {'rhs (11)':>10} "
-             f"{'beta':>8} {'margin':>10}  verdict"]
-    reasons: list[str] = []
-    for bound, check in zip(r.bounds, r.beta):
-        if check.reason and check.reason not in reasons:
-            reasons.append(check.reason)
-        verdict = "holds" if check.holds else "FAILS" + (f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
-        lines.append(f"  {bound.channel:8} {number(bound.zeta_Nd):>10} {number(bound.zeta_Nd_dot):>10} "
-                     f"{number(check.rhs):>10} {number(check.rhs_norm):>10} {check.beta:>8.4g} "
-                     f"{number(check.margin):>10}  {verdict}")
-    lines += [f"  [{k + 1}] {reason}" for k, reason in enumerate(reasons)]
-    lines.append("")
-    for a in r.assumptions:
-        lines.append(f"  {a.name}: {'holds' if a.holds else 'FAILS'}: {a.note}")
-    lines.append(f"  simulation: {v.run_status}" + (f": {v.run_message}" if v.run_message else ""))
-    lines += [f"  outside the theorem's model: {sentence}" for sentence in v.outside]
-    lines.append(f"  note: {r.note}")
-    failed = [c.channel for c in r.beta if not c.holds]
-    others = [f for f in v.failures if not f.startswith("(19)")]
-    lines.append("verdict: every condition holds" if v.holds else
-                 "verdict: FAILS: " + " ".join(([f"(19) does not hold in {', '.join(failed)}."] if failed else []) + others))
+             f"[{'holds' if e.proof_holds else 'fails'}]",
+             f"  sups over [0, {r.window:.4g} s]: [sampled max, guaranteed upper bound]; (19) is decided with the bound",
+             "", *_readings(r), "", "  conditions:", *_condition_lines(v), verdict(v)]
     return "\n".join(lines)
 
 
 def write_json(v: Verification, path: Path) -> None:
     data = {"scenario": v.scenario.name, "source": v.scenario.source, "simulation_status": v.run_status,
             "simulation_message": v.run_message, **v.report.to_dict(),
-            "outside_the_model": v.outside, "holds": v.holds, "failures": v.failures}
+            "outside_the_model": v.outside, "holds": v.holds, "failures": v.failures, "verdict": verdict(v)}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(_json_safe(data), indent=2) + "\n", encoding="utf-8")

@@ -425,14 +425,17 @@ def test_theorem_on_the_paper_parameters() -> None:
     assert report.holds
     # psi: f_psi = 0 for Jx = Jy, so Nd = -x_d''' and its sup is amp omega^3.
     psi = report.bounds[3]
-    assert psi.zeta_Nd == pytest.approx(math.radians(20) * 0.1 ** 3, rel=1e-4)
-    assert psi.zeta_Nd_dot == pytest.approx(math.radians(20) * 0.1 ** 4, rel=1e-4)
+    for sup, exact in ((psi.zeta_Nd, math.radians(20) * 0.1 ** 3), (psi.zeta_Nd_dot, math.radians(20) * 0.1 ** 4)):
+        assert sup.lower <= exact * (1 + 1e-12) and sup.upper >= exact
+        assert sup.lower == pytest.approx(exact, rel=1e-4) and sup.upper == pytest.approx(exact, rel=1e-4)
 
 
 def test_theorem_refuses_a_bound_for_gaussian_noise() -> None:
     report = theorem.verify({**PAPER_B, "sigma_d[2]": 0.7}, {}, 40.0)
     assert report.bounds[1].zeta_Nd is None and "not differentiable" in report.bounds[1].reason
     assert not report.beta[1].holds and not report.holds
+    assert report.euclidean_bound.zeta_Nd is None and not report.euclidean.holds
+    assert [c.status for c in report.conditions if c.name == "Assumption 2"] == ["fails"]
     assert report.bounds[0].zeta_Nd is not None
 
 
@@ -449,4 +452,4 @@ def test_assumption_checks_on_a_trajectory() -> None:
     x = np.zeros((101, 4))
     x[:, 1] = np.linspace(0, 1.6, 101)
     a1, a3 = theorem.check_assumptions(t, x, {})
-    assert not a1.holds and a3.holds and "unbounded" in a3.note
+    assert not a1.holds and a3.holds and "unbounded" in a3.note and a3.on_run_only

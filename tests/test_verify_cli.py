@@ -23,20 +23,80 @@ def fmus():
 def test_smooth_disturbance_satisfies_19_in_every_channel(tmp_path: Path):
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--out", str(tmp_path))
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "verdict: every condition holds" in out.stdout
+    assert "verdict: every checked condition holds, with (19) read per-channel" in out.stdout
+    assert "Euclidean as written: fails, rhs 1.353 vs beta 1" in out.stdout
+    assert "Exit status 0 reflects the checked conditions only." in out.stdout
     report = json.loads((tmp_path / "verify.json").read_text())
-    assert report["holds"] is True and report["failures"] == []
+    assert report["holds"] is True and report["failures"] == [] and report["reading"] == "per-channel"
     assert report["epsilon"]["eps_norm"] == pytest.approx(0.2) and report["epsilon"]["eps_proof"] == pytest.approx(0.5)
     for check in report["beta"]:
         assert check["holds"] and check["margin"] == pytest.approx(check["beta"] - check["rhs"])
-        assert 0 < check["rhs_norm"] < check["rhs"]      # the proof's eps (min b_i) is the stricter one
+        assert check["rhs_sampled"] <= check["rhs"]                 # the verdict uses the upper bound
+        assert check["rhs"] <= check["rhs_eps"]                      # b_i >= min b_i: per b_i is the tightest
     assert [a["name"] for a in report["assumptions"]] == ["Assumption 1", "Assumption 3"]
+
+
+def test_both_readings_give_the_reviews_figures(tmp_path: Path):
+    """Per channel with each b_i: rhs 0.45, 0.70, 0.51, 0.60 (holds); Euclidean, as written:
+    zeta_Nd >= 0.2226, zeta_Nddot >= 0.4541, rhs 1.35 > beta = 1 (fails); to the review's 4 digits."""
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--norm", "euclidean", "--out", str(tmp_path))
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert "verdict: FAILS: (19) (euclidean) does not hold in |.|_2." in out.stdout
+    assert "(per channel: holds)" in out.stdout
+    report = json.loads((tmp_path / "verify.json").read_text())
+    assert report["reading"] == "euclidean" and report["holds"] is False
+    assert [round(c["rhs"], 2) for c in report["beta"]] == [0.45, 0.70, 0.51, 0.60]
+    euclid = report["euclidean_bound"]
+    # the review sampled 0.22257 over a longer time; the window [0, 125.7 s] holds 0.22254
+    assert euclid["zeta_Nd"]["lower"] == pytest.approx(0.2226, abs=1e-4) == euclid["zeta_Nd"]["upper"]
+    assert euclid["zeta_Nd_dot"]["lower"] == pytest.approx(0.4541, abs=1e-4) == euclid["zeta_Nd_dot"]["upper"]
+    for sup in (euclid["zeta_Nd"], euclid["zeta_Nd_dot"]):
+        assert 0 <= sup["upper"] - sup["lower"] <= 1e-6 * sup["upper"]
+    assert round(report["euclidean"]["rhs"], 2) == 1.35 and report["euclidean"]["holds"] is False
+    assert any(f.startswith("(19) euclidean") for f in report["failures"])
+
+
+def test_verdict_lists_what_it_did_not_check(tmp_path: Path):
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--out", str(tmp_path))
+    assert "not checked: k1 large enough, w(0) in S" in out.stdout
+    assert "Assumption 3      holds on [0, T] only; fails as t -> infinity" in out.stdout
+    report = json.loads((tmp_path / "verify.json").read_text())
+    status = {c["name"]: c["status"] for c in report["conditions"]}
+    assert status["k1 large enough"] == status["w(0) in S"] == "not checked"
+    assert status["Assumption 3"] == "holds on [0, T] only; fails as t -> infinity"
+    assert report["not_checked"] == ["k1 large enough", "w(0) in S"]
+    # without the ramp in z the reference is bounded for all t, and Assumption 3 simply holds
+    flat = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "controller.ref_rate[1]=0",
+                  "--out", str(tmp_path / "flat"))
+    assert flat.returncode == 0 and "Assumption 3      holds: zeta_4" in flat.stdout
+    assert "holds on [0, 40 s] only" not in flat.stdout
+
+
+def test_beta_sweep_finds_the_smallest_converging_beta(tmp_path: Path):
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--beta-sweep", "--beta-values", "0.1,0.2,0.25,0.5,1",
+                 "--out", str(tmp_path))
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "smallest converging beta: beta = 0.25; (19) asks beta > 0.7017 per channel" in out.stdout
+    sweep = json.loads((tmp_path / "beta_sweep.json").read_text())
+    assert [p["beta"] for p in sweep["points"]] == [0.1, 0.2, 0.25, 0.5, 1.0]
+    assert [all(p["converged"]) for p in sweep["points"]] == [False, False, True, True, True]
+    assert sweep["smallest"] == 0.25 < sweep["bound_channel"] < 1 < sweep["bound_euclidean"]
+    # beta = 0.2 leaves a persistent altitude error more than 40x the converged one
+    assert sweep["points"][1]["rms_after"][0] > 40 * sweep["points"][-1]["rms_after"][0]
+
+
+@pytest.mark.parametrize("values", ["0.1,x", "-1", ","])
+def test_bad_beta_values_exit_2_before_anything_runs(tmp_path: Path, values):
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--beta-sweep", "--beta-values", values,
+                 "--out", str(tmp_path))
+    assert out.returncode == 2 and f"--beta-values {values}" in out.stderr
+    assert not (tmp_path / "verify.json").exists()
 
 
 def test_beta_too_small_fails_and_says_where(tmp_path: Path):
     out = verify(str(SCENARIOS / "beta-too-small.toml"), "--out", str(tmp_path))
     assert out.returncode == 1
-    assert "(19) does not hold in z, phi, theta, psi" in out.stdout
+    assert "(19) (per-channel) does not hold in z, phi, theta, psi" in out.stdout
     report = json.loads((tmp_path / "verify.json").read_text())
     assert report["holds"] is False and all(c["margin"] < 0 for c in report["beta"])
 
@@ -59,7 +119,9 @@ def test_a_run_that_leaves_assumption_1_fails_the_verdict(tmp_path: Path):
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "controller.k1=[1,30000,3,3]",
                  "--out", str(tmp_path))
     assert out.returncode == 1
-    assert "Assumption 1: FAILS" in out.stdout and "simulation: Discard" in out.stdout
+    lines = out.stdout.splitlines()
+    assert any(line.split()[:3] == ["Assumption", "1", "FAILS:"] for line in lines)
+    assert any(line.split()[:2] == ["simulation", "Discard:"] for line in lines)
     report = json.loads((tmp_path / "verify.json").read_text())
     assert report["holds"] is False and report["simulation_status"] == "Discard"
     assert any("ended in Discard" in f for f in report["failures"])
