@@ -5,7 +5,7 @@ PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: setup fmus paper test clean
+.PHONY: setup fmus paper test clean claims
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -25,3 +25,9 @@ test: fmus
 
 clean:
 	rm -rf build results
+
+# The paper's noisy claims over 20 seeds per reading of the noise (180 runs, about a minute on 2 cores):
+# the README's table "The paper's claims over seeds".
+claims: fmus
+	$(PY) -m cosim campaign scenarios/campaigns/noisy-claims.toml --overwrite --no-plots --quiet
+	$(PY) -m cosim.claims results/campaigns/noisy-claims/runs.csv
