@@ -486,7 +486,10 @@ def _beta_detail(checks: Sequence[BetaCheck]) -> str:
     failed = [c for c in checks if not c.holds]
     if not failed:
         return "; ".join(f"{c.channel}: beta {c.beta:g} > rhs {c.rhs:.4g}" for c in checks)
-    return "; ".join(f"{c.channel}: " + (c.reason or f"beta {c.beta:g} <= rhs {c.rhs:.4g}") for c in failed)
+    by_reason: dict[str, list[str]] = {}
+    for c in failed:
+        by_reason.setdefault(c.reason or f"beta {c.beta:g} <= rhs {c.rhs:.4g}", []).append(c.channel)
+    return "; ".join(f"{', '.join(channels)}: {reason}" for reason, channels in by_reason.items())
 
 
 def conditions(report: Report) -> list[Condition]:

@@ -87,7 +87,8 @@ def _true_x(result: RunResult) -> np.ndarray:
 
 
 def _sup(s: theorem.Sup | None) -> str:
-    return "-" if s is None else f"[{number(s.lower)}, {number(s.upper)}]"
+    """6 digits: the gap between the sample and the bound is about 1e-6 relative after refinement."""
+    return "-" if s is None else f"[{s.lower:.6g}, {s.upper:.6g}]"
 
 
 def _beta_rows(checks: list[theorem.BetaCheck], bounds: list[theorem.ChannelBound],
@@ -144,7 +145,7 @@ def verdict(v: Verification) -> str:
         failed = [c.channel for c in (r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]) if not c.holds]
         others = [f for f in v.failures if not f.startswith("(19)")]
         head = "FAILS: " + " ".join(([f"(19) ({r.reading}) does not hold in {', '.join(failed)}."] if failed else [])
-                                    + others) + f" ({other_text})"
+                                    + others).rstrip(".") + f" [{other_text}]"
     partial = [c.name for c in r.conditions if c.status == theorem.ON_RUN_ONLY]
     tail = f"; not checked: {', '.join(r.not_checked)}"
     if partial:

@@ -41,8 +41,7 @@ def test_both_readings_give_the_reviews_figures(tmp_path: Path):
     zeta_Nd >= 0.2226, zeta_Nddot >= 0.4541, rhs 1.35 > beta = 1 (fails); to the review's 4 digits."""
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--norm", "euclidean", "--out", str(tmp_path))
     assert out.returncode == 1, out.stdout + out.stderr
-    assert "verdict: FAILS: (19) (euclidean) does not hold in |.|_2." in out.stdout
-    assert "(per channel: holds)" in out.stdout
+    assert "verdict: FAILS: (19) (euclidean) does not hold in |.|_2 [per channel: holds]" in out.stdout
     report = json.loads((tmp_path / "verify.json").read_text())
     assert report["reading"] == "euclidean" and report["holds"] is False
     assert [round(c["rhs"], 2) for c in report["beta"]] == [0.45, 0.70, 0.51, 0.60]
