@@ -45,6 +45,7 @@ def test_both_readings_give_the_reviews_figures(tmp_path: Path):
     report = json.loads((tmp_path / "verify.json").read_text())
     assert report["reading"] == "euclidean" and report["holds"] is False
     assert [round(c["rhs"], 2) for c in report["beta"]] == [0.45, 0.70, 0.51, 0.60]
+    assert [round(c["rhs_eps"], 2) for c in report["beta"]] == [0.73, 0.70, 0.72, 0.72]   # one eps for all
     euclid = report["euclidean_bound"]
     # the review sampled 0.22257 over a longer time; the window [0, 125.7 s] holds 0.22254
     assert euclid["zeta_Nd"]["lower"] == pytest.approx(0.2226, abs=1e-4) == euclid["zeta_Nd"]["upper"]
