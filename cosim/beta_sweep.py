@@ -120,12 +120,16 @@ def sweep_table(sweep: BetaSweep) -> str:
         flags = [ch for ch, ok in zip(metrics_.CHANNELS, p.converged) if not ok]
         rows.append([f"{p.beta:g}", p.status, *cells, "yes" if p.all_converged else "no: " + ", ".join(flags)])
     found = "none of the grid" if sweep.smallest is None else f"beta = {sweep.smallest:g}"
+    top = sweep.points[-1].beta
+    caveat = ([f"note: the reference c = {top:g} does not satisfy (19) per channel, so 'converged' compares "
+               f"with a run the theorem does not cover"] if sweep.bound_channel is None or top <= sweep.bound_channel
+              else [])
     return "\n".join(
         [f"beta sweep of {sweep.scenario}: beta = c (1, 1, 1, 1); converged: OK, 2 % settled and RMS at most "
          f"{CONVERGED_FACTOR:g}x the largest c's, in every channel (RMS in m, deg)"]
         + ["  " + line for line in aligned(rows)]
         + [f"smallest converging beta: {found}; (19) asks beta > {number(sweep.bound_channel)} per channel "
-           f"(max over channels), > {number(sweep.bound_euclidean)} Euclidean"])
+           f"(max over channels), > {number(sweep.bound_euclidean)} Euclidean"] + caveat)
 
 
 def write_sweep(sweep: BetaSweep, path: Path) -> None:

@@ -35,7 +35,7 @@ def _verify(args: argparse.Namespace) -> int:
     write_json(verification, out / "verify.json")
     print(table(verification))
     print(f"wrote verify.json to {out}/")
-    if args.beta_sweep:
+    if values is not None or args.beta_sweep:
         from .beta_sweep import beta_sweep, sweep_table, write_sweep
         sweep = beta_sweep(scenario, verification.report, values)
         write_sweep(sweep, out / "beta_sweep.json")
@@ -94,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="also simulate with beta = c (1, 1, 1, 1) over a grid of c and report the smallest "
                              "c with which the run still converges, next to (19)'s bound: beta_sweep.json")
     verify.add_argument("--beta-values", metavar="C1,C2,...",
-                        help="the grid of --beta-sweep (default 0.05, 0.10, ... up to max(1, 1.25 x (19)'s bound))")
+                        help="the grid of --beta-sweep, implies it (default 0.05, 0.10, ... up to max(1, 1.25 x (19)'s bound))")
     verify.set_defaults(handler=_verify)
     campaign = sub.add_parser("campaign", help="many runs of one scenario on Dask: runs.csv/.parquet, maps, summary",
                               description="Expand a campaign file (grids and seeded samples over scenario values) "

@@ -141,3 +141,10 @@ def test_additions_beyond_the_paper_are_outside_the_theorem(tmp_path: Path, over
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), *args, "--out", str(tmp_path))
     assert out.returncode == 1, out.stdout + out.stderr
     assert f"outside the theorem's model: {sentence}" in out.stdout
+
+
+def test_beta_sweep_says_when_its_reference_is_below_19(tmp_path: Path):
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "simulation.stop_time=25",
+                 "--beta-values", "0.2,0.5", "--out", str(tmp_path))
+    assert (tmp_path / "beta_sweep.json").exists()              # --beta-values implies the sweep
+    assert "note: the reference c = 0.5 does not satisfy (19) per channel" in out.stdout
