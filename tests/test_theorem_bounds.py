@@ -106,3 +106,14 @@ def test_a_coarse_sampled_maximum_passes_19_and_the_guaranteed_bound_fails_it(mo
     monkeypatch.setattr(theorem, "REFINE_ROUNDS", 0)
     loose = theorem.nd_bounds(plant, controller, grid=coarse).channels[1].zeta_Nd
     assert loose.upper == pytest.approx(0.7 * math.pi / 2, rel=1e-9) and loose.upper >= 0.7
+
+
+def test_the_window_bounds_hold_in_the_window_and_not_beyond_it() -> None:
+    """README: with incommensurate periods the sup over all t >= 0 comes later; sampling near
+    t = 403 s finds |Nd|_2 = 0.22257, above the window's [0, 125.7 s] bound 0.22254."""
+    nd = theorem.nd_bounds(SMOOTH, {}, 40.0)
+    assert nd.window == pytest.approx(4 * math.pi / 0.1)
+    later, _ = theorem.nd_samples(SMOOTH, {}, np.linspace(402.9, 403.1, 2001))
+    beyond = np.linalg.norm(later, axis=1).max()
+    assert round(beyond, 5) == 0.22257 and beyond > nd.euclidean.zeta_Nd.upper
+    assert round(nd.euclidean.zeta_Nd.upper, 5) == 0.22254
