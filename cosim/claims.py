@@ -15,6 +15,7 @@ with the 10 s claim also per channel (roll and yaw are the ones that leave the b
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +28,7 @@ SETTLE_BY = 10.0                          # s
 BAND = (0.05, 0.5, 0.5, 0.5)              # m, deg, deg, deg
 PEAK_RANGE = (130.0, 152.0)               # N
 SEED = "plant.seed"
+READING_PREFIXES = ("plant.", "controller.", "simulation.")   # a campaign's parameter columns
 SIGMA_READINGS = {0.7071067811865476: "variance (0.707)", 0.5: "std dev (0.5)"}
 
 
@@ -51,9 +53,7 @@ def claims(table: pd.DataFrame) -> pd.DataFrame:
 
 def reading_columns(table: pd.DataFrame) -> list[str]:
     """The campaign's varying values other than the seed: what a reading is."""
-    fixed = {"index", "run_id", "status", "message", "end_time", SEED}
-    return [c for c in table.columns if c.startswith(("plant.", "controller.", "simulation.")) and c not in fixed
-            and "." in c and not c.split(".", 1)[0] in CHANNELS]
+    return [c for c in table.columns if c.startswith(READING_PREFIXES) and c != SEED]
 
 
 def fractions(table: pd.DataFrame) -> pd.DataFrame:
@@ -77,7 +77,7 @@ def _label(key: str, value: object) -> str:
 
 def fractions_table(frame: pd.DataFrame, markdown: bool = False) -> str:
     """The fractions as 'k/n' cells, one row per reading; markdown for the README."""
-    keys = [c for c in frame.columns if c in ("plant.T_d", "plant.sigma_d") or c.startswith(("plant.", "controller."))]
+    keys = [c for c in frame.columns if c.startswith(READING_PREFIXES)]
     claim_cols = [c for c in frame.columns if c not in keys and c != "runs"]
     header = ["reading"] + claim_cols
     rows = [[", ".join(_label(k, r[k]) for k in keys)]
@@ -95,7 +95,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--markdown", action="store_true")
     args = parser.parse_args(argv)
     path = Path(args.runs)
+    if not path.is_file():
+        print(f"error: {path}: no such file; run the campaign first (make claims)", file=sys.stderr)
+        return 2
     table = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    missing = [c for c in ("status", "z.peak_input", *(f"{ch}.settling_time_5pct" for ch in CHANNELS))
+               if c not in table.columns]
+    if missing:
+        print(f"error: {path}: not a campaign table (no column {missing[0]})", file=sys.stderr)
+        return 2
     print(fractions_table(fractions(table), args.markdown))
     return 0
 

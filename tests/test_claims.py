@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -68,3 +67,11 @@ def test_claims_read_the_metrics_they_name(table: pd.DataFrame) -> None:
     assert (met["converges by 10 s"] <= met["psi by 10 s"]).all()
     text = claims.fractions_table(claims.fractions(table), markdown=True)
     assert text.splitlines()[0].startswith("| reading | converges by 10 s |") and "1000 us, variance (0.707)" in text
+
+
+def test_the_claims_command_names_a_missing_or_wrong_file(tmp_path, capsys) -> None:
+    assert claims.main([str(tmp_path / "runs.csv")]) == 2
+    assert "no such file" in capsys.readouterr().err
+    (tmp_path / "other.csv").write_text("a,b\n1,2\n")
+    assert claims.main([str(tmp_path / "other.csv")]) == 2
+    assert "not a campaign table (no column status)" in capsys.readouterr().err
