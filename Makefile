@@ -8,7 +8,7 @@ PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: setup toolchains fmus paper test cross-check clean
+.PHONY: setup toolchains fmus paper test cross-check claims clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -34,3 +34,9 @@ cross-check: fmus
 
 clean:
 	rm -rf build results
+
+# The paper's noisy claims over 20 seeds per reading of the noise (180 runs, about a minute on 2 cores):
+# the README's table "The paper's claims over seeds".
+claims: fmus
+	$(PY) -m cosim campaign scenarios/campaigns/noisy-claims.toml --overwrite --no-plots --quiet
+	$(PY) -m cosim.claims results/campaigns/noisy-claims/runs.csv
