@@ -16,11 +16,19 @@ def _run(args: argparse.Namespace) -> int:
     from .run import run_scenario
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("results") / path.stem
-    output = run_scenario(path, out, args.set, progress=not args.quiet, plots=not args.no_plots)
+    output = run_scenario(path, out, args.set + _output_overrides(args), progress=not args.quiet,
+                          plots=not args.no_plots)
     print(table(output.metrics))
-    written = "trajectory.csv, metrics.json" + ("" if args.no_plots else ", errors.png, inputs.png")
-    print(f"wrote {written} to {out}/")
+    print(f"wrote {', '.join(f.name for f in output.files)} to {out}/")
     return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
+
+
+def _output_overrides(args: argparse.Namespace) -> list[str]:
+    """The --output-* options as [output] overrides (the scenario parser checks them like the file's)."""
+    import json
+    chosen = {"variables": args.output_variables, "every": args.output_every, "interval": args.output_interval,
+              "format": args.format}
+    return [f"output.{key}={json.dumps(value)}" for key, value in chosen.items() if value is not None]
 
 
 def _verify(args: argparse.Namespace) -> int:
@@ -59,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "(Ton and MacKunis, CDC 2012) on fmpy. Build the FMUs first: python build.py.",
         epilog="Exit status: 0 success, 1 the run failed or a check did not hold, 2 bad input.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    run = sub.add_parser("run", help="run one scenario: trajectory.csv, metrics.json, errors.png, inputs.png",
+    run = sub.add_parser("run", help="run one scenario: trajectory (Parquet, CSV or .mat), metrics.json, errors.png, inputs.png",
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
                                      "paper's two figures; print the metrics table.")
     run.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
@@ -67,8 +75,16 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
                      help="override one value for this run, e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], "
                           "simulation.step=5e-4 (repeatable)")
+    run.add_argument("--output-variables", metavar="PATTERN", nargs="+",
+                     help="variables to write, names or glob patterns, e.g. 'plant.x*' 'controller.u[1]'; "
+                          "'all' for every recorded variable (default: the FMUs' outputs and locals)")
+    run.add_argument("--output-every", type=int, metavar="N", help="write every N-th communication point")
+    run.add_argument("--output-interval", type=float, metavar="SECONDS",
+                     help="write a point every SECONDS (a multiple of the step)")
+    run.add_argument("--format", choices=("auto", "parquet", "csv", "mat"),
+                     help="trajectory format (default auto: Parquet above 10,000 rows, else CSV)")
     run.add_argument("--no-plots", action="store_true", help="skip errors.png and inputs.png")
-    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--quiet", action="store_true", help="no progress bar and no line while writing")
     run.set_defaults(handler=_run)
     verify = sub.add_parser("verify", help="check Theorem 1's conditions (11), (19), Assumptions 1-4 for a scenario",
                             description="Derive epsilon, zeta_Nd, zeta_Nddot and the bound (19) on beta with CasADi "

@@ -17,7 +17,7 @@ ROTOR_LABELS = ("rotor 1, front (N)", "rotor 2, left (N)", "rotor 3, back (N)", 
 
 
 def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: Path,
-          limits: list[float] | None = None) -> None:
+          limits: list[float] | None = None) -> Path:
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     t = result.time
     for i, ax in enumerate(axes.flat):
@@ -26,10 +26,10 @@ def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: 
             ax.axhline(limits[i], color="tab:red", ls="--", lw=0.8, label=f"limit {limits[i]:g} N")
             ax.legend(loc="best", fontsize=8)
         ax.set_ylabel(labels[i])
-    _finish(fig, axes, result, title, path)
+    return _finish(fig, axes, result, title, path)
 
 
-def _finish(fig, axes, result: RunResult, title: str, path: Path) -> None:
+def _finish(fig, axes, result: RunResult, title: str, path: Path) -> Path:
     """Grid, time axis, the title with the run's status, and the file."""
     for ax in axes.flat:
         ax.grid(True, lw=0.3)
@@ -40,17 +40,18 @@ def _finish(fig, axes, result: RunResult, title: str, path: Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+    return path
 
 
-def plot_errors(result: RunResult, path: Path) -> None:
-    _grid(result, errors(result), ERROR_LABELS, "Tracking errors e1 = x - x_d", path)
+def plot_errors(result: RunResult, path: Path) -> Path:
+    return _grid(result, errors(result), ERROR_LABELS, "Tracking errors e1 = x - x_d", path)
 
 
-def plot_inputs(result: RunResult, path: Path) -> None:
-    _grid(result, inputs(result), INPUT_LABELS, "Control inputs u", path, result.scenario.metrics.input_limit)
+def plot_inputs(result: RunResult, path: Path) -> Path:
+    return _grid(result, inputs(result), INPUT_LABELS, "Control inputs u", path, result.scenario.metrics.input_limit)
 
 
-def plot_rotors(result: RunResult, path: Path, f_max: float) -> None:
+def plot_rotors(result: RunResult, path: Path, f_max: float) -> Path:
     """Each rotor's mixer command (before saturation) and delivered thrust, with [0, F_max]."""
     command, thrust = rotor_thrusts(result)
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True, sharey=True)
@@ -63,4 +64,4 @@ def plot_rotors(result: RunResult, path: Path, f_max: float) -> None:
         ax.set_ylim(-0.1 * f_max, 1.25 * f_max)
         ax.set_ylabel(ROTOR_LABELS[i])
     axes[0, 0].legend(loc="best", fontsize=8)
-    _finish(fig, axes, result, f"Rotor thrusts, saturated to [0, {f_max:g} N]", path)
+    return _finish(fig, axes, result, f"Rotor thrusts, saturated to [0, {f_max:g} N]", path)

@@ -1,8 +1,25 @@
-"""Writing one run to disk: trajectory.csv (FMI cross-check style) and metrics.json."""
+"""Writing one run to disk: its trajectory (Parquet, CSV or MATLAB .mat) and metrics.json.
+
+The trajectory holds time and the scenario's [output] variables at its chosen
+points (cosim.output), always at full precision (float64; CSV numbers are the
+shortest text that reads back bit for bit). Each format carries the units and
+descriptions of the modelDescriptions:
+
+- Parquet: each field's metadata has unit, display_unit, description and
+  causality; the file's metadata "cosim" is JSON with the scenario, status,
+  message, end time, step and decimation.
+- CSV: time first, names quoted (the FMI cross-check style), and beside it
+  <stem>.units.csv with name, unit, display_unit, description per column.
+- .mat (MATLAB 5, scipy.io): ``time``, a struct per FMU with one N x k matrix
+  per variable (``plant.x(:, 2)`` is roll in rad), and cell arrays ``names``,
+  ``units``, ``descriptions`` of the columns in file order.
+"""
 from __future__ import annotations
 
+import csv
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -10,27 +27,131 @@ import numpy as np
 
 from .master import RunResult
 from .metrics import RunMetrics
+from .output import SUFFIXES, Column, rows as written_rows
+
+TIME = Column("time", "s", "", "communication point t_k", "independent")
+NAME_RE = re.compile(r"^(\w+)\.(\w+)(?:\[[\d,]+\])?$")
 
 
-def selected_columns(result: RunResult) -> list[int]:
-    """Time first, then the scenario's [output] variables (all when none are named)."""
-    wanted = result.scenario.variables
-    if wanted is None:
-        return list(range(len(result.columns)))
-    return [0] + [result.columns.index(name) for name in wanted]
+def output_table(result: RunResult) -> tuple[list[Column], np.ndarray]:
+    """What a run writes: time and the chosen variables (with their units) at the chosen points."""
+    config = result.scenario.output
+    names = config.select(result.columns[1:])
+    index = [0] + [result.columns.index(n) for n in names]
+    picked = written_rows(len(result.data), config.every)
+    info = [TIME] + [config.columns.get(n, Column(n, "", "", "", "")) for n in names]
+    return info, result.data[np.ix_(picked, index)]
 
 
-def write_trajectory(result: RunResult, path: Path) -> None:
-    """Time first, names quoted, full precision: any tool reads it back bit for bit."""
-    cols = selected_columns(result)
-    header = ",".join(f'"{result.columns[k]}"' for k in cols)
-    np.savetxt(path, result.data[:, cols], delimiter=",", header=header, comments="", fmt="%.17g")
+def write_trajectory(result: RunResult, out_dir: Path, stem: str = "trajectory") -> Path:
+    """The trajectory in the scenario's format; returns the file written."""
+    columns, data = output_table(result)
+    fmt = result.scenario.output.file_format(len(data))
+    path = out_dir / f"{stem}{SUFFIXES[fmt]}"
+    WRITERS[fmt](path, columns, data, _run_metadata(result))
+    return path
+
+
+def _run_metadata(result: RunResult) -> dict[str, Any]:
+    s = result.scenario
+    return {"scenario": s.name, "source": s.source, "status": result.status, "message": result.message,
+            "end_time": result.end_time, "step": s.step, "every": s.output.every, "coupling": s.coupling}
+
+
+def write_parquet(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    fields = [pa.field(c.name, pa.float64(), metadata={"unit": c.unit, "display_unit": c.display_unit,
+                                                       "description": c.description, "causality": c.causality})
+              for c in columns]
+    schema = pa.schema(fields, metadata={"cosim": json.dumps(run)})
+    table = pa.Table.from_arrays([pa.array(data[:, k]) for k in range(data.shape[1])], schema=schema)
+    # Dictionary encoding costs ten times the write and gains nothing on floats that rarely repeat.
+    pq.write_table(table, path, compression="snappy", use_dictionary=False)
+
+
+def write_csv(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+    import pyarrow as pa
+    import pyarrow.csv as pacsv
+    table = pa.Table.from_arrays([pa.array(data[:, k]) for k in range(data.shape[1])], names=[c.name for c in columns])
+    pacsv.write_csv(table, path, pacsv.WriteOptions(quoting_style="all_valid"))
+    with open(units_path(path), "w", encoding="utf-8", newline="") as f:
+        writer = csv.writer(f, quoting=csv.QUOTE_ALL, lineterminator="\n")
+        writer.writerow(["name", "unit", "display_unit", "description"])
+        writer.writerows([c.name, c.unit, c.display_unit, c.description] for c in columns)
+
+
+def units_path(csv_path: Path) -> Path:
+    """The CSV's sidecar of units: trajectory.csv -> trajectory.units.csv."""
+    return csv_path.with_suffix(".units.csv")
+
+
+def _split(name: str) -> tuple[str, str]:
+    """"plant.x[2]" -> ("plant", "x")."""
+    match = NAME_RE.match(name)
+    if not match:
+        raise ValueError(f"{name!r} is not SECTION.NAME or SECTION.NAME[i]")
+    return match.group(1), match.group(2)
+
+
+def write_mat(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+    import scipy.io
+    content: dict[str, Any] = {"time": data[:, :1]}
+    groups: dict[tuple[str, str], list[int]] = {}
+    for k, c in enumerate(columns[1:], 1):
+        groups.setdefault(_split(c.name), []).append(k)
+    for (section, base), ks in groups.items():
+        content.setdefault(section, {})[base] = data[:, ks]
+    for key, attr in (("names", "name"), ("units", "unit"), ("descriptions", "description")):
+        content[key] = np.array([getattr(c, attr) for c in columns], dtype=object)
+    content["run"] = {k: ("" if v is None else v) for k, v in run.items()}
+    scipy.io.savemat(path, content, do_compression=False, oned_as="column")
+
+
+WRITERS = {"parquet": write_parquet, "csv": write_csv, "mat": write_mat}
 
 
 def read_trajectory(path: Path) -> tuple[list[str], np.ndarray]:
-    with open(path, encoding="utf-8") as f:
-        names = [n.strip().strip('"') for n in f.readline().strip().split(",")]
-    return names, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    """Column names and values of a written trajectory, whatever its format."""
+    path = Path(path)
+    if path.suffix == ".parquet":
+        import pyarrow.parquet as pq
+        table = pq.read_table(path)
+        return table.column_names, np.column_stack([table.column(k).to_numpy() for k in range(table.num_columns)])
+    if path.suffix == ".mat":
+        return _read_mat(path)
+    import pyarrow.csv as pacsv
+    table = pacsv.read_csv(path)
+    return table.column_names, np.column_stack([table.column(k).to_numpy() for k in range(table.num_columns)])
+
+
+def _read_mat(path: Path) -> tuple[list[str], np.ndarray]:
+    import scipy.io
+    content = scipy.io.loadmat(path, simplify_cells=True)
+    names = [str(n) for n in np.atleast_1d(content["names"])]
+    seen: dict[tuple[str, str], int] = {}
+    values = [np.ravel(content["time"])]
+    for name in names[1:]:
+        section, base = _split(name)
+        k = seen.get((section, base), 0)
+        seen[(section, base)] = k + 1
+        values.append(np.asarray(content[section][base]).reshape(len(values[0]), -1)[:, k])
+    return names, np.column_stack(values)
+
+
+def read_units(path: Path) -> dict[str, str]:
+    """Each column's unit, as the file (or the CSV's sidecar) records it."""
+    path = Path(path)
+    if path.suffix == ".parquet":
+        import pyarrow.parquet as pq
+        schema = pq.read_schema(path)
+        return {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in schema}
+    if path.suffix == ".mat":
+        import scipy.io
+        content = scipy.io.loadmat(path, simplify_cells=True)
+        return {str(n): str(u) for n, u in zip(np.atleast_1d(content["names"]), np.atleast_1d(content["units"]))}
+    with open(units_path(path), encoding="utf-8", newline="") as f:
+        return {row["name"]: row["unit"] for row in csv.DictReader(f)}
 
 
 def _json_safe(x: Any) -> Any:
@@ -43,5 +164,6 @@ def _json_safe(x: Any) -> Any:
     return x
 
 
-def write_metrics(metrics: RunMetrics, path: Path) -> None:
+def write_metrics(metrics: RunMetrics, path: Path) -> Path:
     path.write_text(json.dumps(_json_safe(metrics.to_dict()), indent=2) + "\n", encoding="utf-8")
+    return path

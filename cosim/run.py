@@ -1,14 +1,13 @@
 """One scenario, end to end: load, simulate, measure, write, plot (the library API the CLI calls)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-
-from tqdm import tqdm
 
 from . import metrics as metrics_
 from .master import RunResult, Simulator
 from .plots import plot_errors, plot_inputs, plot_rotors
+from .progress import RunProgress, writing
 from .results import write_metrics, write_trajectory
 from .fmu import fmu_path
 from .scenario import FMU_SECTIONS, Scenario, load
@@ -19,6 +18,7 @@ class RunOutput:
     result: RunResult
     metrics: metrics_.RunMetrics
     out_dir: Path | None
+    files: list[Path] = field(default_factory=list)   # what was written, trajectory first
 
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
@@ -30,31 +30,34 @@ def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir:
 
 
 def simulate(scenario: Scenario, simulator: Simulator | None = None, progress: bool = False) -> RunResult:
-    """Run one scenario; a progress bar appears when the run lasts longer than a second."""
+    """Run one scenario; with progress, a bar in simulated seconds for a run expected to last over a second."""
     own = simulator is None
     sim = simulator or Simulator()
     try:
         if not progress:
             return sim.run(scenario)
-        with tqdm(total=scenario.steps, unit="step", delay=1.0, leave=False, desc=scenario.name) as bar:
-            def advance(k: int, n: int) -> None:
-                bar.update(k - bar.n)
-            return sim.run(scenario, advance)
+        bar = RunProgress(scenario.name, scenario.start_time, scenario.stop_time)
+        try:
+            result = sim.run(scenario, bar)
+        finally:
+            bar.close()
+        return result
     finally:
         if own:
             sim.close()
 
 
-def write_outputs(result: RunResult, m: metrics_.RunMetrics, out_dir: Path, plots: bool = True) -> None:
-    """Everything computed is written, also for a run that ended in Discard."""
+def write_outputs(result: RunResult, m: metrics_.RunMetrics, out_dir: Path, plots: bool = True,
+                  progress: bool = False) -> list[Path]:
+    """Everything computed is written, also for a run that ended in Discard; returns the files."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_trajectory(result, out_dir / "trajectory.csv")
-    write_metrics(m, out_dir / "metrics.json")
-    if plots and len(result.data) > 1:
-        plot_errors(result, out_dir / "errors.png")
-        plot_inputs(result, out_dir / "inputs.png")
-        if m.rotors:    # the plant ran in rotor mode
-            plot_rotors(result, out_dir / "rotors.png", m.rotors[0].F_max)
+    with writing(out_dir, "the trajectory, metrics.json" + (" and plots" if plots else ""), progress):
+        written = [write_trajectory(result, out_dir), write_metrics(m, out_dir / "metrics.json")]
+        if plots and len(result.data) > 1:
+            written += [plot_errors(result, out_dir / "errors.png"), plot_inputs(result, out_dir / "inputs.png")]
+            if m.rotors:    # the plant ran in rotor mode
+                written.append(plot_rotors(result, out_dir / "rotors.png", m.rotors[0].F_max))
+    return written
 
 
 def run_scenario(path: str | Path, out_dir: Path | None = None, overrides: list[str] | None = None,
@@ -62,6 +65,5 @@ def run_scenario(path: str | Path, out_dir: Path | None = None, overrides: list[
     scenario = load_scenario(path, overrides)
     result = simulate(scenario, simulator, progress)
     m = metrics_.compute(result)
-    if out_dir is not None:
-        write_outputs(result, m, out_dir, plots)
-    return RunOutput(result, m, out_dir)
+    written = write_outputs(result, m, out_dir, plots, progress) if out_dir is not None else []
+    return RunOutput(result, m, out_dir, written)

@@ -22,12 +22,14 @@ from typing import Any
 
 from fmpy import read_model_description
 
+from . import output, units
+
 COUPLINGS = ("gauss-seidel", "jacobi")
 FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
 TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics", "output"}
 SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
 METRICS_KEYS = {"after", "band", "input_limit"}
-OUTPUT_KEYS = {"variables"}
+OVERRIDE_SECTIONS = {"plant", "controller", "simulation", "metrics", "output"}   # what --set may change
 RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
 
@@ -55,11 +57,15 @@ class Scenario:
     plant: dict[str, Any]            # modelDescription element name -> value
     controller: dict[str, Any]
     metrics: MetricsConfig
-    variables: list[str] | None      # None: record every variable
+    output: output.OutputConfig      # what is written: variables, points, format (cosim.output)
 
     @property
     def steps(self) -> int:
         return int(round((self.stop_time - self.start_time) / self.step))
+
+    @property
+    def variables(self) -> list[str] | None:
+        return self.output.variables
 
     def parameters(self, section: str) -> dict[str, Any]:
         return self.plant if section == "plant" else self.controller
@@ -78,6 +84,7 @@ class Interface:
     """What parse needs of one FMU's modelDescription, kept per process (see _interface)."""
     parameters: dict[str, ParameterInfo]    # what a scenario may set, by element name
     recorded: frozenset[str]                # the Real variables the master records
+    model: Any = None                       # fmpy's ModelDescription: units, descriptions (cosim.units, cosim.output)
 
 
 @functools.cache
@@ -86,14 +93,15 @@ def _interface(path: str, mtime_ns: int) -> Interface:
     campaign parses a scenario per run, and a zip read + XML parse per run costs more than the check."""
     del mtime_ns  # part of the cache key only
     parameters, recorded = {}, set()
-    for v in read_model_description(path).modelVariables:
+    read = read_model_description(path)
+    for v in read.modelVariables:
         if v.causality == "parameter":
             lo = float(v.min) if v.min is not None else -math.inf
             hi = float(v.max) if v.max is not None else math.inf
             parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi)
         if v.type == "Real" and v.causality in RECORDED:
             recorded.add(v.name)
-    return Interface(parameters, frozenset(recorded))
+    return Interface(parameters, frozenset(recorded), read)
 
 
 def _read(fmu: Path) -> Interface:
@@ -200,24 +208,30 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
     return config
 
 
-def _variables(source: str, table: dict[str, Any], fmus: dict[str, Path]) -> list[str] | None:
-    _check_keys(source, "[output] ", table, OUTPUT_KEYS)
-    value = table.get("variables", "all")
-    if value == "all":
-        return None
-    if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
-        _fail(source, "[output] variables", f"must be \"all\" or a list of \"plant.NAME\"/\"controller.NAME\", not {value!r}")
-    known = {f"{section}.{name}" for section, path in fmus.items() for name in _read(path).recorded}
-    for name in value:
-        if name not in known:
-            _fail(source, "[output] variables", f"{name!r} is not a recorded variable (the Real inputs, outputs "
-                                                f"and locals of either FMU); {_allowed(name, known)}")
-    return value
+def _models(fmus: dict[str, Path]) -> dict[str, Any]:
+    """fmpy's ModelDescription of each section's FMU, from the per-process cache."""
+    return {section: _read(path).model for section, path in fmus.items()}
+
+
+def _with_units(source: str, data: dict[str, Any], fmus: dict[str, Path]) -> dict[str, Any]:
+    """Values written with a unit ("5.73 deg") as bare numbers in the value's own unit (cosim.units)."""
+    try:
+        return units.resolve(data, _models(fmus))
+    except units.UnitError as error:
+        raise ScenarioError(f"{source}: {error}") from None
+
+
+def _output(source: str, table: dict[str, Any], fmus: dict[str, Path], step: float) -> output.OutputConfig:
+    try:
+        return output.parse(table, _models(fmus), step)
+    except output.OutputError as error:
+        raise ScenarioError(f"{source}: [output] {error}") from None
 
 
 def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     """A checked Scenario from the TOML's tables; fmus maps 'plant'/'controller' to .fmu paths."""
     _check_keys(source, "", data, TOP_KEYS)
+    data = _with_units(source, data, fmus)
     sim = data.get("simulation", {})
     for table_name in ("simulation", "plant", "controller", "metrics", "output"):
         if not isinstance(data.get(table_name, {}), dict):
@@ -243,7 +257,7 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     return Scenario(name=name, description=description, source=source, start_time=start, stop_time=stop,
                     step=step, coupling=coupling, plant=sections["plant"], controller=sections["controller"],
                     metrics=_metrics(source, data.get("metrics", {})),
-                    variables=_variables(source, data.get("output", {}), fmus))
+                    output=_output(source, data.get("output", {}), fmus, step))
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -266,9 +280,9 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
         section, _, name = key.partition(".")
         if not name:
             raise ScenarioError(f"--set {text!r}: name the section: plant.NAME, controller.NAME, "
-                                f"simulation.NAME or metrics.NAME")
-        if section not in {"plant", "controller", "simulation", "metrics"}:
-            raise ScenarioError(f"--set {text!r}: {_allowed(section, {'plant', 'controller', 'simulation', 'metrics'})}")
+                                f"simulation.NAME, metrics.NAME or output.NAME")
+        if section not in OVERRIDE_SECTIONS:
+            raise ScenarioError(f"--set {text!r}: {_allowed(section, OVERRIDE_SECTIONS)}")
         data.setdefault(section, {})[name] = value
     return data
 

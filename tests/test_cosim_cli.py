@@ -44,7 +44,8 @@ def test_run_writes_trajectory_metrics_and_figures(tmp_path: Path):
     assert "settling 5 %" in out.stdout and "status: OK" in out.stdout
     names, data = read_trajectory(tmp_path / "trajectory.csv")
     assert names[0] == "time" and "plant.x[1]" in names and "controller.u[1]" in names
-    assert "controller.e1[2]" in names and "plant.xddot[4]" in names and "controller.x_d_in[1]" in names
+    assert "controller.e1[2]" in names and "plant.xddot[4]" in names
+    assert "controller.x_d_in[1]" not in names   # inputs (connected copies) only with [output] variables = "all"
     assert data.shape == (3001, len(names))
     assert (tmp_path / "trajectory.csv").read_text().startswith('"time","plant.')
     metrics = json.loads((tmp_path / "metrics.json").read_text())
@@ -75,8 +76,8 @@ BAD = [
     ("[simulation]\nstep = 0.3\nstop_time = 1.0", "[simulation] step", "must divide"),
     ("[simulation]\nstop_time = -1.0", "[simulation] stop_time", "after start_time"),
     ("[metrics]\nband = [1, 2]", "[metrics] band", "list of 4"),
-    ('[output]\nvariables = ["plant.nope"]', "[output] variables", "not a recorded variable"),
-    ('[output]\nvariables = ["plant.m"]', "[output] variables", "not a recorded variable"),
+    ('[output]\nvariables = ["plant.nope"]', "[output] variables", "matches no recorded variable"),
+    ('[output]\nvariables = ["plant.m"]', "[output] variables", "matches no recorded variable"),
     ("[plant\nm = 1", "bad.toml", "not valid TOML"),
 ]
 

@@ -1,0 +1,125 @@
+"""Trajectory output: formats read back equal the run in memory, decimation, variable patterns, units."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from cosim import metrics
+from cosim.master import Simulator
+from cosim.output import AUTO_PARQUET_ROWS
+from cosim.results import output_table, read_trajectory, read_units, write_trajectory
+from cosim.scenario import ScenarioError
+
+from cosim_support import ROOT, SCENARIOS, ensure_fmus, scenario
+
+SHORT = ("simulation.stop_time=2.0",)
+
+
+@pytest.fixture(scope="module")
+def sim():
+    ensure_fmus()
+    with Simulator() as s:
+        yield s
+
+
+def run(sim: Simulator, *overrides: str):
+    return sim.run(scenario("paper", *SHORT, *overrides))
+
+
+@pytest.mark.parametrize("fmt", ["parquet", "csv", "mat"])
+def test_each_format_reads_back_equal_to_the_run_at_the_written_points(sim, tmp_path: Path, fmt):
+    result = run(sim, f'output.format="{fmt}"', "output.every=7")
+    path = write_trajectory(result, tmp_path)
+    assert path.name == f"trajectory.{fmt}"
+    names, data = read_trajectory(path)
+    chosen = result.scenario.output.select(result.columns[1:])
+    assert names == ["time", *chosen]
+    rows = list(range(0, len(result.data), 7)) + [len(result.data) - 1]   # 2000 is not a multiple of 7
+    expected = result.data[np.ix_(rows, [result.columns.index(n) for n in names])]
+    assert data.shape == expected.shape and np.array_equal(data, expected)   # bit for bit
+    units = read_units(path)
+    assert units["time"] == "s" and units["plant.x[2]"] == "rad" and units["controller.u[1]"] == "N"
+    assert units["plant.x[1]"] == "m" and units["controller.e1[4]"] == "rad"
+
+
+def test_default_variables_are_outputs_and_locals_and_all_adds_the_inputs(sim):
+    names = [c.name for c in output_table(run(sim))[0]]
+    assert "plant.x[1]" in names and "plant.x_true[2]" in names and "controller.e1[2]" in names
+    assert "controller.x[1]" not in names and "plant.u[1]" not in names   # inputs: the other FMU's outputs
+    everything = [c.name for c in output_table(run(sim, 'output.variables="all"'))[0]]
+    assert everything == run(sim).columns
+
+
+def test_glob_patterns_choose_columns_and_brackets_are_literal(sim):
+    result = run(sim, 'output.variables=["plant.x[*", "controller.u[1]"]')
+    assert [c.name for c in output_table(result)[0]] == \
+        ["time", "plant.x[1]", "plant.x[2]", "plant.x[3]", "plant.x[4]", "controller.u[1]"]
+    result = run(sim, 'output.variables=["plant.x*"]')
+    names = [c.name for c in output_table(result)[0]]
+    assert "plant.xdot[3]" in names and "plant.x_true[4]" in names and "plant.xddot[1]" in names
+    assert all(n == "time" or n.startswith("plant.x") for n in names)
+
+
+def test_decimation_keeps_the_metrics_and_the_last_point(sim):
+    full, every, interval = run(sim), run(sim, "output.every=10"), run(sim, "output.interval=0.01")
+    assert metrics.compute(full) == metrics.compute(every) == metrics.compute(interval)
+    a, b = output_table(every)[1], output_table(interval)[1]
+    assert np.array_equal(a, b) and len(a) == 201 and a[-1, 0] == pytest.approx(2.0)
+    assert np.array_equal(a, output_table(full)[1][::10])
+
+
+def test_parquet_carries_units_descriptions_and_the_run(sim, tmp_path: Path):
+    result = run(sim, 'output.format="parquet"')
+    path = write_trajectory(result, tmp_path)
+    schema = pq.read_schema(path)
+    roll = schema.field("plant.x[2]").metadata
+    assert roll[b"unit"] == b"rad" and roll[b"display_unit"] == b"deg" and b"roll" in roll[b"description"]
+    assert schema.field("plant.x[2]").type == "double"
+    run_info = json.loads(schema.metadata[b"cosim"])
+    assert run_info["scenario"] == "paper" and run_info["status"] == "OK" and run_info["step"] == 1e-3
+
+
+def test_auto_is_csv_for_small_runs_and_parquet_for_large(sim, tmp_path: Path):
+    small = run(sim)
+    assert len(small.data) <= AUTO_PARQUET_ROWS and write_trajectory(small, tmp_path).suffix == ".csv"
+    assert (tmp_path / "trajectory.units.csv").read_text().startswith('"name","unit","display_unit"')
+    large = sim.run(scenario("paper-noise-free", "simulation.stop_time=12"))
+    assert write_trajectory(large, tmp_path).suffix == ".parquet"
+
+
+@pytest.mark.parametrize("override,message", [
+    ('output.variables=["plant.nope*"]', "[output] variables: 'plant.nope*' matches no recorded variable"),
+    ('output.variables=["plant.m"]', "matches no recorded variable"),
+    ("output.interval=0.0015", "[output] interval: 0.0015 s is not a whole multiple of the step 0.001 s"),
+    ("output.every=0", "[output] every: must be a whole number >= 1"),
+    ('output.format="xlsx"', "[output] format: 'xlsx' is not one of auto, parquet, csv, mat"),
+    ('output.evry=2', "[output] evry: unknown key; did you mean 'every'?"),
+])
+def test_bad_output_values_name_the_key(override, message):
+    ensure_fmus()
+    with pytest.raises(ScenarioError) as error:
+        scenario("paper", override)
+    assert message in str(error.value) and "paper.toml" in str(error.value)
+
+
+def test_the_command_line_chooses_variables_interval_and_format(tmp_path: Path):
+    out = subprocess.run([sys.executable, "-m", "cosim", "run", str(SCENARIOS / "paper.toml"), "--out", str(tmp_path),
+                          "--set", "simulation.stop_time=1", "--output-variables", "plant.x[*", "controller.u*",
+                          "--output-interval", "0.1", "--format", "mat", "--no-plots"],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "wrote trajectory.mat, metrics.json to" in out.stdout
+    assert "writing the trajectory, metrics.json" in out.stderr and "done in" in out.stderr
+    names, data = read_trajectory(tmp_path / "trajectory.mat")
+    assert names[:5] == ["time", "plant.x[1]", "plant.x[2]", "plant.x[3]", "plant.x[4]"]
+    assert "controller.u_unsat[2]" in names and data.shape == (11, len(names))
+    quiet = subprocess.run([sys.executable, "-m", "cosim", "run", str(SCENARIOS / "paper.toml"), "--out",
+                            str(tmp_path / "q"), "--set", "simulation.stop_time=1", "--no-plots", "--quiet"],
+                           cwd=ROOT, capture_output=True, text=True)
+    assert quiet.returncode == 0 and quiet.stderr == ""
