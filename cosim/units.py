@@ -21,7 +21,7 @@ METRIC_UNITS: dict[str, tuple[str, ...]] = {"after": ("s",), "band": ERROR_UNITS
 SIMULATION_UNITS = {"start_time": "s", "stop_time": "s", "step": "s"}
 PREFIXES = {"p": 1e-12, "n": 1e-9, "u": 1e-6, "µ": 1e-6, "m": 1e-3, "c": 1e-2, "d": 1e-1, "k": 1e3, "M": 1e6}
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
-QUANTITY_RE = re.compile(r"^\s*([-+]?(?:inf|(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?))\s*(\S+)\s*$")
+QUANTITY_RE = re.compile(r"^\s*([-+]?(?:inf|(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?))\s*([^\s\d.+-]\S*)\s*$")
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
 
 
