@@ -1,26 +1,30 @@
-# The two commands of the README:
-#   make paper   sets everything up, builds the FMUs and runs the paper's scenario
-#   make test    sets everything up, builds the FMUs and runs the whole test suite
+# The set-up of the README, in one place:
+#   make setup   .venv from requirements.lock (exact pins), the project installed into it (editable,
+#                with the `cosim` command), and the FMUs and cosim's native loop built (build/)
+#   make paper   make setup, then the paper's scenario
+#   make test    make setup, then the whole test suite
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
+PIP := $(PY) -m pip install --quiet --disable-pip-version-check
 
 .PHONY: setup fmus paper test clean
 
-$(VENV)/.installed: pyproject.toml requirements.lock
+$(VENV)/.installed: pyproject.toml requirements.lock setup.py
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(PIP) -r requirements.lock
+	$(PIP) --no-deps --no-build-isolation -e .
 	touch $@
 
 setup: $(VENV)/.installed
-
-fmus: setup
 	$(PY) build.py
 
-paper: fmus
-	$(PY) -m cosim run scenarios/paper.toml
+fmus: setup
 
-test: fmus
+paper: setup
+	$(VENV)/bin/cosim run scenarios/paper.toml
+
+test: setup
 	$(PY) -m pytest -q
 
 clean:

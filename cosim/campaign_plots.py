@@ -1,12 +1,15 @@
 """Where the controller holds and where it fails: a campaign's table as pictures.
 
 Over the first two grid axes (b2 x b3 in robustness-b): heatmaps of the
-settling time into the band and of the RMS error after `metrics.after`, one
-panel per channel, and a map of outcomes; runs that share a cell (other grid
-axes, random samples) are summarised by their median over OK runs, and the
-outcome map shows the worst outcome in the cell with the share of runs that
-hold. For random samples (Monte Carlo) or a grid of fewer than two axes:
-histograms of the same metrics over the OK runs.
+settling time into the band and of the RMS error after `after`, one panel per
+channel, and a map of verdicts (campaign_table.verdicts: holds, not settled,
+Discard, Error); runs that share a cell (other grid axes, random samples) are
+summarised by their median over OK runs, and the verdict map shows the worst
+verdict in the cell with the share of runs that hold. Each colour bar spans
+the values in its panel (the RMS on a log scale when they span decades, with
+the band marked); a panel whose values do not vary says so instead of
+stretching a colour bar over rounding noise. For random samples (Monte
+Carlo) or a grid of fewer than two axes: histograms over the OK runs.
 """
 from __future__ import annotations
 
@@ -18,29 +21,38 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.colors import ListedColormap, LogNorm, Normalize  # noqa: E402
 
 from .campaign_spec import Campaign  # noqa: E402
-from .campaign_table import holds  # noqa: E402
+from .campaign_table import HOLDS, VERDICTS, settled, verdicts  # noqa: E402
 from .metrics import CHANNELS, ERROR_UNITS  # noqa: E402
+from .text import number  # noqa: E402
 
-OUTCOMES = ("holds", "OK, not settled", "Discard", "Error")
-OUTCOME_COLOURS = ListedColormap(["#4caf50", "#ffc107", "#e53935", "#212121"])
-METRICS = (("settling_time_band", "settling time into the band (s)", "settling"),
-           ("rms_error_after", "RMS error after t = {after} s", "rms"))
+VERDICT_COLOURS = ("#4caf50", "#ffc107", "#e53935", "#212121")
+NO_DATA = "#bdbdbd"
+NO_VARIATION = 1e-3     # relative spread below which a panel's values count as one value
+LOG_SPAN = 20.0         # max/min above which a colour bar is logarithmic
+CELL_FONT, TICK_FONT = 9, 9
+GREEK = {"z": "z", "phi": "φ (phi)", "theta": "θ (theta)", "psi": "ψ (psi)"}
 
 
 def outcome_codes(table: pd.DataFrame) -> pd.Series:
-    """0 holds, 1 OK but some channel not in its band at the end, 2 Discard, 3 Error."""
-    code = pd.Series(1, index=table.index)
-    code[holds(table)] = 0
-    code[table["status"] == "Discard"] = 2
-    code[table["status"] == "Error"] = 3
-    return code
+    """0 holds, 1 not settled, 2 Discard, 3 Error (campaign_table.verdicts as numbers)."""
+    return verdicts(table).map({v: k for k, v in enumerate(VERDICTS)})
 
 
 def _label(value: object) -> str:
     return f"{value:.3g}" if isinstance(value, float) else str(value)
+
+
+def _seconds(table: pd.DataFrame, column: str) -> str:
+    """The value of a per-run time (after, final_window) as the titles say it."""
+    values = table[column].dropna().unique() if column in table else []
+    if len(values) == 0:
+        return "?"
+    if len(values) == 1:
+        return f"{number(float(values[0]))} s"
+    return f"{number(float(min(values)))}-{number(float(max(values)))} s (per run)"
 
 
 def _cells(campaign: Campaign, table: pd.DataFrame, x: str, y: str, values: pd.Series, how: str) -> np.ndarray:
@@ -58,36 +70,85 @@ def _cells(campaign: Campaign, table: pd.DataFrame, x: str, y: str, values: pd.S
 
 def _axes_ticks(ax, campaign: Campaign, x: str, y: str) -> None:
     xs, ys = campaign.grid[x], campaign.grid[y]
-    ax.set_xticks(range(len(xs)), [_label(v) for v in xs], fontsize=7, rotation=90 if len(xs) > 12 else 0)
-    ax.set_yticks(range(len(ys)), [_label(v) for v in ys], fontsize=7)
-    ax.set_xlabel(x)
-    ax.set_ylabel(y)
+    ax.set_xticks(range(len(xs)), [_label(v) for v in xs], fontsize=TICK_FONT, rotation=90 if len(xs) > 12 else 0)
+    ax.set_yticks(range(len(ys)), [_label(v) for v in ys], fontsize=TICK_FONT)
+    ax.set_xlabel(x, fontsize=TICK_FONT + 1)
+    ax.set_ylabel(y, fontsize=TICK_FONT + 1)
 
 
-def _annotate(ax, grid: np.ndarray, text: np.ndarray | None = None) -> None:
-    if grid.size > 400:
+def _annotate(ax, text: np.ndarray, dark: np.ndarray | None = None) -> None:
+    """Each cell's text, white on dark cells; none on grids too dense to read."""
+    if text.size > 225:
         return
-    for (i, j), v in np.ndenumerate(grid):
-        label = text[i, j] if text is not None else ("" if np.isnan(v) else f"{v:.2g}")
-        ax.text(j, i, label, ha="center", va="center", fontsize=6)
+    for (i, j), label in np.ndenumerate(text):
+        colour = "white" if dark is not None and dark[i, j] else "black"
+        ax.text(j, i, label, ha="center", va="center", fontsize=CELL_FONT, color=colour)
+
+
+def _varies(grid: np.ndarray) -> bool:
+    finite = grid[np.isfinite(grid)]
+    if finite.size < 2:
+        return False
+    lo, hi = float(finite.min()), float(finite.max())
+    return hi - lo > NO_VARIATION * max(abs(hi), abs(lo), 1e-300)
+
+
+def _norm(grid: np.ndarray) -> Normalize:
+    finite = grid[np.isfinite(grid)]
+    lo, hi = float(finite.min()), float(finite.max())
+    return LogNorm(lo, hi) if lo > 0 and hi / lo > LOG_SPAN else Normalize(lo, hi)
+
+
+def _panel(fig, ax, grid: np.ndarray, channel: str, unit: str, band: float | None) -> None:
+    """One channel's map: a colour bar over its own values, or "no variation" and one colour."""
+    finite = grid[np.isfinite(grid)]
+    text = np.vectorize(lambda v: "" if np.isnan(v) else f"{v:.2g}")(grid)
+    cmap = plt.get_cmap("viridis").with_extremes(bad=NO_DATA)
+    if not finite.size:
+        ax.imshow(np.zeros_like(grid), origin="lower", aspect="auto", cmap=ListedColormap([NO_DATA]))
+        ax.set_title(f"{GREEK[channel]}: no OK value", fontsize=10)
+    elif not _varies(grid):
+        ax.imshow(np.where(np.isfinite(grid), 0.0, np.nan), origin="lower", aspect="auto",
+                  cmap=ListedColormap(["#b3cde3"]).with_extremes(bad=NO_DATA))
+        spread = f"{number(float(finite.min()))}" + ("" if finite.min() == finite.max()
+                                                     else f"-{number(float(finite.max()))}")
+        ax.set_title(f"{GREEK[channel]}: no variation ({spread} {unit})", fontsize=10)
+    else:
+        norm = _norm(grid)
+        image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", aspect="auto", cmap=cmap, norm=norm)
+        bar = fig.colorbar(image, ax=ax)
+        bar.set_label(unit, fontsize=TICK_FONT)
+        bar.ax.tick_params(labelsize=TICK_FONT)
+        if band is not None and norm.vmin <= band <= norm.vmax:
+            bar.ax.axhline(band, color="tab:red", lw=2)
+            bar.ax.text(1.05, float(norm(band)), " band", transform=bar.ax.transAxes, color="tab:red",
+                        fontsize=TICK_FONT, va="center", ha="left")
+        ax.set_title(GREEK[channel], fontsize=10)
+        dark = np.isfinite(grid) & (norm(np.nan_to_num(grid, nan=norm.vmin)) < 0.5)
+        _annotate(ax, text, dark)
+        return
+    _annotate(ax, text)
 
 
 def heatmaps(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Path]:
     x, y = list(campaign.grid)[:2]
     ok = table["status"] == "OK"
+    after = _seconds(table, "after")
+    figures = (("settling_time_band", "settling",
+                "settling time into the band (s; median over a cell's OK runs)",
+                "grey: no OK run in the cell, or it never settles into its band"),
+               ("rms_error_after", "rms", f"RMS error after t = {after} (median over a cell's OK runs)",
+                "grey: no OK run in the cell (Discard or Error); red mark: the band"))
     written = []
-    for metric, title, stem in METRICS:
-        fig, axes = plt.subplots(2, 2, figsize=(11, 9))
+    for metric, stem, title, grey in figures:
+        fig, axes = plt.subplots(2, 2, figsize=(12, 10))
         for ax, channel, unit in zip(axes.flat, CHANNELS, ERROR_UNITS):
-            values = table[f"{channel}.{metric}"].where(ok)
-            grid = _cells(campaign, table, x, y, values, "median")
-            image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis")
-            ax.set_facecolor("#bdbdbd")   # grey: no OK run in the cell, or it never settles
-            fig.colorbar(image, ax=ax, label=("s" if stem == "settling" else unit))
-            _annotate(ax, grid)
+            grid = _cells(campaign, table, x, y, table[f"{channel}.{metric}"].where(ok), "median")
+            band = _cells(campaign, table, x, y, table[f"{channel}.band"], "median")
+            band_value = float(np.nanmedian(band)) if stem == "rms" and np.isfinite(band).any() else None
+            _panel(fig, ax, grid, channel, "s" if stem == "settling" else unit, band_value)
             _axes_ticks(ax, campaign, x, y)
-            ax.set_title(channel, fontsize=9)
-        fig.suptitle(f"{campaign.name}: {title.format(after='metrics.after')}; grey: failed or never settles")
+        fig.suptitle(f"{campaign.name}: {title}\n{grey}", fontsize=12)
         fig.tight_layout()
         path = out_dir / f"heatmap_{stem}.png"
         fig.savefig(path, dpi=100)
@@ -96,22 +157,41 @@ def heatmaps(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Pat
     return written
 
 
+def _cell_notes(campaign: Campaign, table: pd.DataFrame, x: str, y: str, codes: pd.Series) -> np.ndarray:
+    """Per cell: the share that holds when a cell has several runs, else the channels not settled."""
+    counts = _cells(campaign, table, x, y, codes, "count")
+    if np.nanmax(counts) > 1:
+        share = _cells(campaign, table, x, y, (codes == 0).astype(float), "mean")
+        return np.vectorize(lambda s: "" if np.isnan(s) else f"{100 * s:.0f}%")(share)
+    ok = table["status"] == "OK"
+    names = pd.Series("", index=table.index)
+    for channel in CHANNELS:
+        names = names + np.where(ok & ~settled(table, channel), f"{channel}\n", "")
+    frame = pd.DataFrame({"x": table[x].map(_label), "y": table[y].map(_label), "n": names.str.strip()})
+    notes = np.full(counts.shape, "", dtype=object)
+    for i, yv in enumerate(map(_label, campaign.grid[y])):
+        for j, xv in enumerate(map(_label, campaign.grid[x])):
+            found = frame[(frame["x"] == xv) & (frame["y"] == yv)]["n"]
+            notes[i, j] = found.iloc[0] if len(found) else ""
+    return notes
+
+
 def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
     x, y = list(campaign.grid)[:2]
     codes = outcome_codes(table)
     worst = _cells(campaign, table, x, y, codes, "max")
-    share = _cells(campaign, table, x, y, (codes == 0).astype(float), "mean")
-    counts = _cells(campaign, table, x, y, codes, "count")
-    fig, ax = plt.subplots(figsize=(8, 7))
-    ax.imshow(worst, origin="lower", aspect="auto", cmap=OUTCOME_COLOURS, vmin=-0.5, vmax=3.5)
-    if np.nanmax(counts) > 1:
-        text = np.vectorize(lambda s: "" if np.isnan(s) else f"{100 * s:.0f}%")(share)
-        _annotate(ax, worst, text)
+    fig, ax = plt.subplots(figsize=(10, 8))
+    ax.imshow(worst, origin="lower", aspect="auto", cmap=ListedColormap(VERDICT_COLOURS), vmin=-0.5, vmax=3.5)
+    _annotate(ax, _cell_notes(campaign, table, x, y, codes), dark=worst >= 2)
     _axes_ticks(ax, campaign, x, y)
-    handles = [plt.Rectangle((0, 0), 1, 1, color=OUTCOME_COLOURS(k)) for k in range(4)]
-    ax.legend(handles, OUTCOMES, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
+    present = sorted(int(k) for k in np.unique(worst[np.isfinite(worst)]))
+    handles = [plt.Rectangle((0, 0), 1, 1, color=VERDICT_COLOURS[k]) for k in present]
+    labels = [f"{VERDICTS[k]} ({int((codes == k).sum())} runs)" for k in present]
+    ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=TICK_FONT + 1)
     held = int((codes == 0).sum())
-    ax.set_title(f"{campaign.name}: worst outcome per cell ({held} of {len(table)} runs hold)", fontsize=10)
+    ax.set_title(f"{campaign.name}: worst verdict per cell ({held} of {len(table)} runs hold)\n"
+                 f"holds: {HOLDS.replace('`after`', 't = ' + _seconds(table, 'after'))}; "
+                 f"a cell names the channels not settled", fontsize=10, wrap=True)
     fig.tight_layout()
     path = out_dir / "outcome_map.png"
     fig.savefig(path, dpi=100)
@@ -122,21 +202,28 @@ def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
 def histograms(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Path]:
     ok = table[table["status"] == "OK"]
     failed = len(table) - len(ok)
+    after = _seconds(table, "after")
     written = []
-    for metric, title, stem in METRICS + (("peak_input", "peak |u| (N)", "peak_input"),):
-        fig, axes = plt.subplots(2, 2, figsize=(10, 7))
+    for metric, title, stem in (("settling_time_band", "settling time into the band (s)", "settling"),
+                                ("rms_error_after", f"RMS error after t = {after}", "rms"),
+                                ("peak_input", "peak |u| (N)", "peak_input")):
+        fig, axes = plt.subplots(2, 2, figsize=(11, 8))
         for ax, channel, unit in zip(axes.flat, CHANNELS, ERROR_UNITS):
             values = ok[f"{channel}.{metric}"]
             finite = values[np.isfinite(values)]
-            if len(finite):
+            if len(finite) and _varies(finite.to_numpy()):
                 ax.hist(finite, bins=min(50, max(5, len(finite) // 10)), color="tab:blue")
+            elif len(finite):
+                ax.text(0.5, 0.5, f"no variation: {number(float(finite.iloc[0]))}", transform=ax.transAxes,
+                        ha="center", fontsize=11)
             never = int(values.isna().sum())
-            ax.set_title(f"{channel}" + (f" ({never} never settle)" if never and stem == "settling" else ""),
-                         fontsize=9)
-            ax.set_xlabel("s" if stem == "settling" else "N" if stem == "peak_input" else unit)
-            ax.set_ylabel("runs")
-        fig.suptitle(f"{campaign.name}: {title.format(after='metrics.after')} over {len(ok)} OK runs"
-                     + (f" ({failed} failed)" if failed else ""))
+            ax.set_title(GREEK[channel] + (f" ({never} never settle)" if never and stem == "settling" else ""),
+                         fontsize=10)
+            ax.set_xlabel("s" if stem == "settling" else "N" if stem == "peak_input" else unit, fontsize=TICK_FONT)
+            ax.set_ylabel("runs", fontsize=TICK_FONT)
+            ax.tick_params(labelsize=TICK_FONT)
+        fig.suptitle(f"{campaign.name}: {title} over {len(ok)} OK runs" + (f" ({failed} failed)" if failed else ""),
+                     fontsize=12)
         fig.tight_layout()
         path = out_dir / f"histogram_{stem}.png"
         fig.savefig(path, dpi=100)

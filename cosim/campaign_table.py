@@ -19,7 +19,7 @@ import pandas as pd
 
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .metrics import CHANNELS
+from .metrics import CHANNELS, FINAL_FRACTION
 from .text import number, table as aligned
 
 
@@ -102,10 +102,36 @@ def comparable(table: pd.DataFrame) -> pd.DataFrame:
     return table.drop(columns=[c for c in VOLATILE_COLUMNS if c in table.columns])
 
 
+HOLDS = (f"OK, and every channel inside its band over the last {100 * FINAL_FRACTION:g} % of the run "
+         f"with its RMS error after `after` inside the band too")
+VERDICTS = ("holds", "not settled", "Discard", "Error")
+
+
+def settled(table: pd.DataFrame, channel: str) -> pd.Series:
+    """The channel's |e| stays inside its band over the final window, and its RMS after `after` too."""
+    band = table[f"{channel}.band"]
+    return (table[f"{channel}.max_error_final"] <= band) & (table[f"{channel}.rms_error_after"] <= band)
+
+
 def holds(table: pd.DataFrame) -> pd.Series:
-    """A run holds when it ended OK and every channel settled into its band."""
-    settled = table[[f"{c}.settling_time_band" for c in CHANNELS]].notna().all(axis=1)
-    return (table["status"] == "OK") & settled
+    """A run holds when it ended OK and every channel settled (see HOLDS)."""
+    every = pd.concat([settled(table, c) for c in CHANNELS], axis=1).all(axis=1)
+    return (table["status"] == "OK") & every
+
+
+def verdicts(table: pd.DataFrame) -> pd.Series:
+    """Each run's verdict: "holds", "not settled" (OK but a channel is not), "Discard" or "Error"."""
+    verdict = pd.Series("not settled", index=table.index, dtype=object)
+    verdict[holds(table)] = "holds"
+    for status in ("Discard", "Error"):
+        verdict[table["status"] == status] = status
+    return verdict
+
+
+def unsettled_channels(table: pd.DataFrame) -> dict[str, int]:
+    """Over the OK runs, how many leave each channel unsettled."""
+    ok = table[table["status"] == "OK"]
+    return {c: int((~settled(ok, c)).sum()) for c in CHANNELS}
 
 
 def _fmt(x: float | None) -> str:
@@ -122,7 +148,10 @@ def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
     lines = [f"campaign {campaign.name}: {len(table)} of {n} runs in the table"
              + (f" ({n - len(table)} missing: --resume completes it)" if len(table) < n else ""),
              "outcome: " + ", ".join(f"{counts.get(s, 0)} {s}" for s in ("OK", "Discard", "Error"))
-             + f"; {held} hold (OK and every channel settles into its band)"]
+             + f"; {held} hold ({HOLDS})"]
+    unsettled = {c: k for c, k in unsettled_channels(table).items() if k}
+    if unsettled:
+        lines.append(f"not settled ({len(ok) - held} OK runs): " + ", ".join(f"{c} in {k}" for c, k in unsettled.items()))
     rows = [("settling band (s) median", "settling_time_band", "median"),
             ("settling band (s) max", "settling_time_band", "max"),
             ("never settles (runs)", "settling_time_band", "never"),
@@ -151,5 +180,5 @@ def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["RowWriter", "read_rows", "final_table", "write_final", "comparable", "holds", "summary",
+__all__ = ["RowWriter", "read_rows", "final_table", "write_final", "comparable", "holds", "verdicts", "summary",
            "METRIC_COLUMNS"]

@@ -37,7 +37,8 @@ from .scenario import ScenarioError, apply_overrides, parse
 METRIC_FIELDS = tuple(f.name for f in dataclasses.fields(ChannelMetrics) if f.name not in ("channel", "unit"))
 _ROTOR = getattr(metrics_, "RotorMetrics", None)
 ROTOR_FIELDS = tuple(f.name for f in dataclasses.fields(_ROTOR) if f.name != "rotor") if _ROTOR else ()
-METRIC_COLUMNS = tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS) + \
+RUN_FIELDS = ("after", "final_window")   # s: where the RMS window and the final window (the verdict's) begin
+METRIC_COLUMNS = RUN_FIELDS + tuple(f"{c}.{m}" for c in CHANNELS for m in METRIC_FIELDS) + \
     tuple(f"rotor{k}.{m}" for k in range(1, 5) for m in ROTOR_FIELDS)
 VOLATILE_COLUMNS = ("wall_time", "cpu_time", "worker")   # differ from one execution to the next
 
@@ -100,6 +101,7 @@ def execute(task: Task) -> dict[str, Any]:
         scenario = parse(apply_overrides(task.base_data, list(task.overrides)), task.base_source, sim.fmus)
         m = compute(sim.run(scenario))
         row.update(status=m.status, message=m.message, end_time=m.end_time)
+        metrics.update({name: float(getattr(m, name)) for name in RUN_FIELDS})
         for ch in m.channels:
             for name in METRIC_FIELDS:
                 value = getattr(ch, name)

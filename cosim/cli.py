@@ -62,9 +62,9 @@ def _campaign(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="python -m cosim",
+        prog="cosim",
         description="Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs "
-                    "(Ton and MacKunis, CDC 2012) on fmpy. Build the FMUs first: python build.py.",
+                    "(Ton and MacKunis, CDC 2012) on fmpy. Set up first: make setup (see the README).",
         epilog="Exit status: 0 success, 1 the run failed or a check did not hold, 2 bad input.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = sub.add_parser("run", help="run one scenario: trajectory (Parquet, CSV or .mat), metrics.json, errors.png, inputs.png",

@@ -19,11 +19,13 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy import calloc, free
 
+from .locate import HOW_TO_BUILD, build_dir
+
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_FMU_DIR = REPO_ROOT / "build" / "fmus"
+DEFAULT_FMU_DIR = build_dir() / "fmus"     # see cosim.locate: COSIM_BUILD_DIR, the package's copy, build/
 
 
 class FMUError(RuntimeError):
@@ -53,7 +55,7 @@ class Variable:
 # componentEnvironment. fmpy's formatting proxy is the fallback when that
 # library is not built; it keeps one logger per process, so sinks are also
 # found by the environment's address.
-NATIVE_LIBRARY = REPO_ROOT / "build" / "lib" / "libcosimloop.so"
+NATIVE_LIBRARY = build_dir() / "lib" / "libcosimloop.so"
 _SINK_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p)
 
 
@@ -98,7 +100,7 @@ def fmu_path(name: str, fmu_dir: Path | None = None) -> Path:
     """Where build.py put the FMU of this model; a clear error if it is not built."""
     path = (fmu_dir or DEFAULT_FMU_DIR) / f"{name}.fmu"
     if not path.is_file():
-        raise FileNotFoundError(f"{path}: not found; build the FMUs first with `python build.py`")
+        raise FileNotFoundError(f"{path}: not found; {HOW_TO_BUILD}")
     return path
 
 

@@ -16,8 +16,10 @@ import numpy as np
 from .master import RunResult
 from .text import number, table as aligned
 
+from .units import ERROR_UNITS
+
 CHANNELS = ("z", "phi", "theta", "psi")
-ERROR_UNITS = ("m", "deg", "deg", "deg")
+FINAL_FRACTION = 0.25   # the final window: the last quarter of the run (a campaign's "holds" needs |e| <= band there)
 TO_DISPLAY = (1.0, 180.0 / math.pi, 180.0 / math.pi, 180.0 / math.pi)
 
 
@@ -39,6 +41,7 @@ class ChannelMetrics:
     time_clamped: float = 0.0       # s the controller clamped u (limit_u): u != u_unsat
     input_roughness_after: float = math.nan   # N: RMS of u's second difference over t >= after (chattering,
                                               # blind to the smooth part of u that tracking needs)
+    max_error_final: float = math.nan   # max |e| over the final window (the last FINAL_FRACTION of the run)
 
 
 @dataclass
@@ -62,6 +65,7 @@ class RunMetrics:
     after: float
     channels: list[ChannelMetrics]
     rotors: list[RotorMetrics] = field(default_factory=list)   # empty unless the plant is in rotor mode
+    final_window: float = math.nan   # s: the final window starts here and ends at the stop time
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -162,10 +166,22 @@ def compute(result: RunResult) -> RunMetrics:
     t, e, u = result.time, errors(result), inputs(result)
     channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
                 for i in range(4)]
+    final = final_window(result.scenario.start_time, result.scenario.stop_time)
     for i, c in enumerate(channels):
         c.time_clamped = _time_clamped(result, i)
+        c.max_error_final = _max_after(t, e[:, i], final)
     return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels,
-                      rotor_metrics(result))
+                      rotors=rotor_metrics(result), final_window=final)
+
+
+def final_window(start: float, stop: float) -> float:
+    """Where the final window of a run from start to stop begins."""
+    return stop - FINAL_FRACTION * (stop - start)
+
+
+def _max_after(t: np.ndarray, e: np.ndarray, start: float) -> float:
+    late = t >= start - 1e-9 * max(1.0, abs(start))   # a communication point on the window's start is in it
+    return float(np.max(np.abs(e[late]))) if late.any() else math.nan
 
 
 def _fmt(x: float | None) -> str:
@@ -185,6 +201,7 @@ def table(metrics: RunMetrics) -> str:
         ("peak |u| (N)", lambda c: _fmt(c.peak_input)),
         ("TV(u)/s (N/s)", lambda c: _fmt(c.input_variation_per_s)),
         (f"rough(u) t>={_fmt(metrics.after)} s (N)", lambda c: _fmt(c.input_roughness_after)),
+        (f"max |e| last {100 * FINAL_FRACTION:g} % (t>={_fmt(metrics.final_window)} s)", lambda c: f"{_fmt(c.max_error_final)} {c.unit}"),
         ("t above limit (s)", lambda c: f"{_fmt(c.time_above_limit)} [{_fmt(c.input_limit)} N]"),
     ]
     if any(c.time_clamped > 0 for c in metrics.channels):   # only when the controller's limits acted
