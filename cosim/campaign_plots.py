@@ -24,7 +24,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.colors import ListedColormap, LogNorm, Normalize  # noqa: E402
 
 from .campaign_spec import Campaign  # noqa: E402
-from .campaign_table import HOLDS, VERDICTS, settled, verdicts  # noqa: E402
+from .campaign_table import VERDICTS, holds_definition, seconds, settled, verdicts  # noqa: E402
 from .metrics import CHANNELS, ERROR_UNITS  # noqa: E402
 from .text import number  # noqa: E402
 
@@ -43,16 +43,6 @@ def outcome_codes(table: pd.DataFrame) -> pd.Series:
 
 def _label(value: object) -> str:
     return f"{value:.3g}" if isinstance(value, float) else str(value)
-
-
-def _seconds(table: pd.DataFrame, column: str) -> str:
-    """The value of a per-run time (after, final_window) as the titles say it."""
-    values = table[column].dropna().unique() if column in table else []
-    if len(values) == 0:
-        return "?"
-    if len(values) == 1:
-        return f"{number(float(values[0]))} s"
-    return f"{number(float(min(values)))}-{number(float(max(values)))} s (per run)"
 
 
 def _cells(campaign: Campaign, table: pd.DataFrame, x: str, y: str, values: pd.Series, how: str) -> np.ndarray:
@@ -99,8 +89,16 @@ def _norm(grid: np.ndarray) -> Normalize:
     return LogNorm(lo, hi) if lo > 0 and hi / lo > LOG_SPAN else Normalize(lo, hi)
 
 
+def _readable(grid: np.ndarray, unit: str, band: float | None) -> tuple[np.ndarray, str, float | None]:
+    """Millimetres for errors in m below 0.1 m, so that each cell's label fits its cell."""
+    if unit == "m" and np.isfinite(grid).any() and np.nanmax(np.abs(grid)) < 0.1:
+        return grid * 1e3, "mm", None if band is None else band * 1e3
+    return grid, unit, band
+
+
 def _panel(fig, ax, grid: np.ndarray, channel: str, unit: str, band: float | None) -> None:
     """One channel's map: a colour bar over its own values, or "no variation" and one colour."""
+    grid, unit, band = _readable(grid, unit, band)
     finite = grid[np.isfinite(grid)]
     text = np.vectorize(lambda v: "" if np.isnan(v) else f"{v:.2g}")(grid)
     cmap = plt.get_cmap("viridis").with_extremes(bad=NO_DATA)
@@ -133,7 +131,7 @@ def _panel(fig, ax, grid: np.ndarray, channel: str, unit: str, band: float | Non
 def heatmaps(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Path]:
     x, y = list(campaign.grid)[:2]
     ok = table["status"] == "OK"
-    after = _seconds(table, "after")
+    after = seconds(table, "after")
     figures = (("settling_time_band", "settling",
                 "settling time into the band (s; median over a cell's OK runs)",
                 "grey: no OK run in the cell, or it never settles into its band"),
@@ -141,7 +139,7 @@ def heatmaps(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Pat
                 "grey: no OK run in the cell (Discard or Error); red mark: the band"))
     written = []
     for metric, stem, title, grey in figures:
-        fig, axes = plt.subplots(2, 2, figsize=(12, 10))
+        fig, axes = plt.subplots(2, 2, figsize=(14, 10.5))
         for ax, channel, unit in zip(axes.flat, CHANNELS, ERROR_UNITS):
             grid = _cells(campaign, table, x, y, table[f"{channel}.{metric}"].where(ok), "median")
             band = _cells(campaign, table, x, y, table[f"{channel}.band"], "median")
@@ -190,7 +188,7 @@ def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
     ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=TICK_FONT + 1)
     held = int((codes == 0).sum())
     ax.set_title(f"{campaign.name}: worst verdict per cell ({held} of {len(table)} runs hold)\n"
-                 f"holds: {HOLDS.replace('`after`', 't = ' + _seconds(table, 'after'))}; "
+                 f"holds: {holds_definition(table)}; "
                  f"a cell names the channels not settled", fontsize=10, wrap=True)
     fig.tight_layout()
     path = out_dir / "outcome_map.png"
@@ -202,7 +200,7 @@ def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
 def histograms(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Path]:
     ok = table[table["status"] == "OK"]
     failed = len(table) - len(ok)
-    after = _seconds(table, "after")
+    after = seconds(table, "after")
     written = []
     for metric, title, stem in (("settling_time_band", "settling time into the band (s)", "settling"),
                                 ("rms_error_after", f"RMS error after t = {after}", "rms"),

@@ -19,7 +19,7 @@ import pandas as pd
 
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .metrics import CHANNELS, FINAL_FRACTION
+from .metrics import CHANNELS, ERROR_UNITS, FINAL_FRACTION
 from .text import number, table as aligned
 
 
@@ -103,7 +103,22 @@ def comparable(table: pd.DataFrame) -> pd.DataFrame:
 
 
 HOLDS = (f"OK, and every channel inside its band over the last {100 * FINAL_FRACTION:g} % of the run "
-         f"with its RMS error after `after` inside the band too")
+         f"with its RMS error after t = {{after}} inside the band too")
+
+
+def seconds(table: pd.DataFrame, column: str) -> str:
+    """A per-run time (after, final_window) as a report says it: "20 s", or a range when runs differ."""
+    values = table[column].dropna().unique() if column in table else []
+    if len(values) == 0:
+        return "`after`"
+    if len(values) == 1:
+        return f"{number(float(values[0]))} s"
+    return f"{number(float(min(values)))}-{number(float(max(values)))} s (per run)"
+
+
+def holds_definition(table: pd.DataFrame) -> str:
+    """What "holds" means, with this table's `after`."""
+    return HOLDS.format(after=seconds(table, "after"))
 VERDICTS = ("holds", "not settled", "Discard", "Error")
 
 
@@ -148,19 +163,22 @@ def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
     lines = [f"campaign {campaign.name}: {len(table)} of {n} runs in the table"
              + (f" ({n - len(table)} missing: --resume completes it)" if len(table) < n else ""),
              "outcome: " + ", ".join(f"{counts.get(s, 0)} {s}" for s in ("OK", "Discard", "Error"))
-             + f"; {held} hold ({HOLDS})"]
+             + f"; {held} hold ({holds_definition(table)})"]
     unsettled = {c: k for c, k in unsettled_channels(table).items() if k}
     if unsettled:
         lines.append(f"not settled ({len(ok) - held} OK runs): " + ", ".join(f"{c} in {k}" for c, k in unsettled.items()))
+    lines.append(f"RMS and max |e| after t = {seconds(table, 'after')}; the last {100 * FINAL_FRACTION:g} % "
+                 f"from t = {seconds(table, 'final_window')}")
     rows = [("settling band (s) median", "settling_time_band", "median"),
             ("settling band (s) max", "settling_time_band", "max"),
             ("never settles (runs)", "settling_time_band", "never"),
             ("RMS |e| after, median", "rms_error_after", "median"),
             ("RMS |e| after, max", "rms_error_after", "max"),
             ("max |e| after, max", "max_error_after", "max"),
+            (f"max |e| last {100 * FINAL_FRACTION:g} %, max", "max_error_final", "max"),
             ("peak |u| (N), max", "peak_input", "max"),
             ("t above limit (s), max", "time_above_limit", "max")]
-    header = ["over the OK runs", *(f"{c} ({u})" for c, u in zip(CHANNELS, ("m", "deg", "deg", "deg")))]
+    header = ["over the OK runs", *(f"{c} ({u})" for c, u in zip(CHANNELS, ERROR_UNITS))]
     body = []
     for label, metric, how in rows:
         cells = []

@@ -10,7 +10,7 @@ import pytest
 
 from cosim.campaign import load_campaign, tasks
 from cosim.campaign_plots import plot_campaign
-from cosim.campaign_table import HOLDS, summary, verdicts
+from cosim.campaign_table import holds_definition, summary, verdicts
 from cosim.campaign_tasks import execute
 
 from cosim_support import SCENARIOS, ensure_fmus
@@ -53,7 +53,8 @@ def test_the_papers_own_b_holds(cells):
 def test_summary_states_the_definition_and_which_channels_fail(cells):
     campaign, table = cells
     text = summary(campaign, table)
-    assert f"1 hold ({HOLDS})" in text and "last 25 % of the run" in text
+    assert f"1 hold ({holds_definition(table)})" in text and "last 25 % of the run" in text
+    assert "RMS error after t = 20 s inside the band" in text and "from t = 30 s" in text
     assert "not settled (2 OK runs): phi in 2" in text
 
 
