@@ -25,7 +25,7 @@ from matplotlib.colors import ListedColormap, LogNorm, Normalize  # noqa: E402
 
 from .campaign_spec import Campaign  # noqa: E402
 from .campaign_table import VERDICTS, holds_definition, seconds, settled, verdicts  # noqa: E402
-from .metrics import CHANNELS, ERROR_UNITS  # noqa: E402
+from .metrics import CHANNEL_LABELS as GREEK, CHANNELS, ERROR_UNITS  # noqa: E402
 from .text import number  # noqa: E402
 
 VERDICT_COLOURS = ("#4caf50", "#ffc107", "#e53935", "#212121")
@@ -33,7 +33,6 @@ NO_DATA = "#bdbdbd"
 NO_VARIATION = 1e-3     # relative spread below which a panel's values count as one value
 LOG_SPAN = 20.0         # max/min above which a colour bar is logarithmic
 CELL_FONT, TICK_FONT = 9, 9
-GREEK = {"z": "z", "phi": "φ (phi)", "theta": "θ (theta)", "psi": "ψ (psi)"}
 
 
 def outcome_codes(table: pd.DataFrame) -> pd.Series:

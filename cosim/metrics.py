@@ -19,6 +19,8 @@ from .text import number, table as aligned
 from .units import ERROR_UNITS
 
 CHANNELS = ("z", "phi", "theta", "psi")
+CHANNEL_LABELS = {"z": "z", "phi": "φ (phi)", "theta": "θ (theta)", "psi": "ψ (psi)"}   # for pictures
+INPUT_UNIT = "N"   # every u_i, as the paper plots them
 FINAL_FRACTION = 0.25   # the final window: the last quarter of the run (a campaign's "holds" needs |e| <= band there)
 TO_DISPLAY = (1.0, 180.0 / math.pi, 180.0 / math.pi, 180.0 / math.pi)
 

@@ -9,10 +9,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .master import RunResult  # noqa: E402
-from .metrics import errors, inputs, rotor_thrusts  # noqa: E402
+from .metrics import CHANNEL_LABELS, CHANNELS, ERROR_UNITS, INPUT_UNIT, errors, inputs, rotor_thrusts  # noqa: E402
 
-ERROR_LABELS = ("height error (m)", "φ error (deg)", "θ error (deg)", "ψ error (deg)")
-INPUT_LABELS = ("height control input (N)", "φ control input (N)", "θ control input (N)", "ψ control input (N)")
+ERROR_LABELS = tuple(f"{CHANNEL_LABELS[c]} error ({unit})" for c, unit in zip(CHANNELS, ERROR_UNITS))
+INPUT_LABELS = tuple(f"u_{c}, input to {CHANNEL_LABELS[c]} ({INPUT_UNIT})" for c in CHANNELS)
 ROTOR_LABELS = ("rotor 1, front (N)", "rotor 2, left (N)", "rotor 3, back (N)", "rotor 4, right (N)")
 
 

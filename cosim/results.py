@@ -33,22 +33,34 @@ TIME = Column("time", "s", "", "communication point t_k", "independent")
 NAME_RE = re.compile(r"^(\w+)\.(\w+)(?:\[[\d,]+\])?$")
 
 
-def output_table(result: RunResult) -> tuple[list[Column], np.ndarray]:
-    """What a run writes: time and the chosen variables (with their units) at the chosen points."""
+def output_columns(result: RunResult) -> tuple[list[Column], list[np.ndarray]]:
+    """What a run writes: time and the chosen variables (with their units), each a column of values
+    at the chosen points (views into the run's data when the points are evenly spaced)."""
     config = result.scenario.output
     names = config.select(result.columns[1:])
     index = [0] + [result.columns.index(n) for n in names]
-    picked = written_rows(len(result.data), config.every)
-    info = [TIME] + [config.columns.get(n, Column(n, "", "", "", "")) for n in names]
-    return info, result.data[np.ix_(picked, index)]
+    n, every = len(result.data), config.every
+    if n == 0 or (n - 1) % every == 0:
+        values = [result.data[::every, k] for k in index]
+    else:
+        picked = written_rows(n, every)
+        values = [result.data[picked, k] for k in index]
+    info = [TIME] + [config.columns.get(name, Column(name, "", "", "", "")) for name in names]
+    return info, values
+
+
+def output_table(result: RunResult) -> tuple[list[Column], np.ndarray]:
+    """The same as one array, rows by columns."""
+    info, values = output_columns(result)
+    return info, np.column_stack(values) if values else np.empty((0, 0))
 
 
 def write_trajectory(result: RunResult, out_dir: Path, stem: str = "trajectory") -> Path:
     """The trajectory in the scenario's format; returns the file written."""
-    columns, data = output_table(result)
-    fmt = result.scenario.output.file_format(len(data))
+    columns, values = output_columns(result)
+    fmt = result.scenario.output.file_format(len(values[0]))
     path = out_dir / f"{stem}{SUFFIXES[fmt]}"
-    WRITERS[fmt](path, columns, data, _run_metadata(result))
+    WRITERS[fmt](path, columns, values, _run_metadata(result))
     return path
 
 
@@ -58,22 +70,22 @@ def _run_metadata(result: RunResult) -> dict[str, Any]:
             "end_time": result.end_time, "step": s.step, "every": s.output.every, "coupling": s.coupling}
 
 
-def write_parquet(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+def write_parquet(path: Path, columns: list[Column], values: list[np.ndarray], run: dict[str, Any]) -> None:
     import pyarrow as pa
     import pyarrow.parquet as pq
     fields = [pa.field(c.name, pa.float64(), metadata={"unit": c.unit, "display_unit": c.display_unit,
                                                        "description": c.description, "causality": c.causality})
               for c in columns]
     schema = pa.schema(fields, metadata={"cosim": json.dumps(run)})
-    table = pa.Table.from_arrays([pa.array(data[:, k]) for k in range(data.shape[1])], schema=schema)
+    table = pa.Table.from_arrays([pa.array(v) for v in values], schema=schema)
     # Dictionary encoding costs ten times the write and gains nothing on floats that rarely repeat.
     pq.write_table(table, path, compression="snappy", use_dictionary=False)
 
 
-def write_csv(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+def write_csv(path: Path, columns: list[Column], values: list[np.ndarray], run: dict[str, Any]) -> None:
     import pyarrow as pa
     import pyarrow.csv as pacsv
-    table = pa.Table.from_arrays([pa.array(data[:, k]) for k in range(data.shape[1])], names=[c.name for c in columns])
+    table = pa.Table.from_arrays([pa.array(v) for v in values], names=[c.name for c in columns])
     pacsv.write_csv(table, path, pacsv.WriteOptions(quoting_style="all_valid"))
     with open(units_path(path), "w", encoding="utf-8", newline="") as f:
         writer = csv.writer(f, quoting=csv.QUOTE_ALL, lineterminator="\n")
@@ -94,14 +106,14 @@ def _split(name: str) -> tuple[str, str]:
     return match.group(1), match.group(2)
 
 
-def write_mat(path: Path, columns: list[Column], data: np.ndarray, run: dict[str, Any]) -> None:
+def write_mat(path: Path, columns: list[Column], values: list[np.ndarray], run: dict[str, Any]) -> None:
     import scipy.io
-    content: dict[str, Any] = {"time": data[:, :1]}
+    content: dict[str, Any] = {"time": values[0]}
     groups: dict[tuple[str, str], list[int]] = {}
     for k, c in enumerate(columns[1:], 1):
         groups.setdefault(_split(c.name), []).append(k)
     for (section, base), ks in groups.items():
-        content.setdefault(section, {})[base] = data[:, ks]
+        content.setdefault(section, {})[base] = np.column_stack([values[k] for k in ks])
     for key, attr in (("names", "name"), ("units", "unit"), ("descriptions", "description")):
         content[key] = np.array([getattr(c, attr) for c in columns], dtype=object)
     content["run"] = {k: ("" if v is None else v) for k, v in run.items()}
