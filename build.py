@@ -339,27 +339,87 @@ def final_model_description(iface: Interface, c_files: list[str]) -> str:
     return text
 
 
+# What Ton and MacKunis (CDC 2012) give a value for in Section V, per model and array; everything else
+# is a reading the paper leaves open or an addition beyond it (off or neutral by default).
+PAPER_VALUES = {
+    "QuadrotorPlant": {"m", "l", "Jx", "Jy", "Jz", "g_grav", "b", "x0", "xdot0", "sigma_d"},
+    "RiseController": {"m", "l", "Jx", "Jy", "Jz", "k1", "beta", "alpha1", "alpha2",
+                       "ref_offset", "ref_rate", "ref_amp", "ref_omega", "ref_phase"},
+}
+PAPER_SCENARIO = ROOT / "scenarios" / "paper.toml"
+DOC_SECTIONS = {"QuadrotorPlant": "plant", "RiseController": "controller"}   # the scenario's table of each model
+CAUSALITY_ORDER = ("parameter", "input", "output", "local")
+
+
+def paper_scenario_values(model: str) -> dict[str, str]:
+    """Element name -> the value scenarios/paper.toml sets for this model (as text)."""
+    import tomllib
+    table = tomllib.loads(PAPER_SCENARIO.read_text(encoding="utf-8")).get(DOC_SECTIONS.get(model, ""), {})
+    values: dict[str, str] = {}
+    for key, value in table.items():
+        if isinstance(value, list):
+            flat = [x for row in value for x in (row if isinstance(row, list) else [row])]
+            values.update({f"{key}[{i}]": repr(x) for i, x in enumerate(flat, 1)})
+        else:
+            values[key] = repr(value)
+    return values
+
+
+def default_source(iface: Interface, v: Variable, scenario: dict[str, str]) -> str:
+    """Where a parameter's default comes from, and what the paper's scenario sets instead."""
+    paper = (v.base or v.name) in PAPER_VALUES.get(iface.model, set())
+    set_by = scenario.get(v.name)
+    changed = set_by is not None and float(set_by) != float(v.start or "nan")
+    if paper and not changed:
+        return "the paper's value (Section V)"
+    if paper:
+        return f"not the paper's: scenarios/paper.toml sets the paper's {set_by}"
+    if changed:
+        return f"not in the paper: scenarios/paper.toml sets {set_by}"
+    return "not in the paper: a reading or an addition, neutral or off by default"
+
+
 def documentation(iface: Interface) -> str:
-    rows = []
-    for v in iface.variables:
-        start = v.start if v.start is not None else "(calculated)"
-        unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
-        rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
-            v.name, v.vr, v.causality, v.variability, v.type, start, unit, v.description)) + "</tr>")
+    scenario = paper_scenario_values(iface.model)
+    sections = []
+    for causality in CAUSALITY_ORDER:
+        members = [v for v in iface.variables if v.causality == causality]
+        if not members:
+            continue
+        rows = []
+        for v in members:
+            start = v.start if v.start is not None else "(calculated)"
+            unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
+            source = default_source(iface, v, scenario) if causality == "parameter" else ""
+            rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
+                v.name, v.vr, v.variability, v.type, start, unit, source, v.description)) + "</tr>")
+        sections.append(f"""<h2>{causality}s ({len(members)})</h2>
+<table><tr><th>name</th><th>value reference</th><th>variability</th><th>type</th><th>default</th>
+<th>unit</th><th>where the default comes from</th><th>description</th></tr>
+{chr(10).join(rows)}
+</table>""")
     desc = html.escape(iface.root.get("description", ""))
+    starts = {v.name: v.start for v in iface.variables}
+    differs = [n for n in scenario if n in starts and float(scenario[n]) != float(starts[n] or "nan")]
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{iface.model}</title>
 <style>body{{font-family:sans-serif;margin:2em}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}
 table{{border-collapse:collapse}}</style></head>
 <body><h1>{iface.model}</h1><p>{desc}</p>
-<p>FMI 2.0 Co-Simulation, GUID {iface.guid}. Every default is the value of Ton and MacKunis,
-"Robust Attitude Tracking Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012,
-Section V. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
-internal steps of at most h_int.</p>
-<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
-<th>default</th><th>unit</th><th>description</th></tr>
-{chr(10).join(rows)}
-</table></body></html>
+<p>FMI 2.0 Co-Simulation, GUID {iface.guid}. The paper is Ton and MacKunis, "Robust Attitude Tracking
+Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012. A default marked "the paper's
+value" is its Section V value. The others are not: some the paper gives but the FMU leaves neutral
+(b = 1 and no disturbance, so that the FMU alone is the nominal model), which the project's
+scenarios/paper.toml sets to the paper's values; some the paper does not give (the disturbance's
+sample time T_d, the seed), which scenarios/paper.toml chooses; the rest are readings of the paper or
+additions beyond it, off or neutral by default. What scenarios/paper.toml sets otherwise than the
+defaults here: {html.escape(", ".join(differs)) or "nothing"}.</p>
+<p>Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
+internal steps of at most h_int. Every variable is listed, locals too: an importer reads a local
+with fmi2GetReal by its value reference (fmpy's <code>info</code> lists only parameters, inputs and
+outputs; cosim records inputs, outputs and locals as columns named <code>{DOC_SECTIONS.get(iface.model, "model")}.NAME</code>).</p>
+{chr(10).join(sections)}
+</body></html>
 """
 
 
