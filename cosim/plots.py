@@ -7,6 +7,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 from .master import RunResult  # noqa: E402
 from .metrics import CHANNEL_LABELS, CHANNELS, ERROR_UNITS, INPUT_UNIT, errors, inputs, rotor_thrusts  # noqa: E402
@@ -16,12 +17,32 @@ INPUT_LABELS = tuple(f"u_{c}, input to {CHANNEL_LABELS[c]} ({INPUT_UNIT})" for c
 ROTOR_LABELS = ("rotor 1, front (N)", "rotor 2, left (N)", "rotor 3, back (N)", "rotor 4, right (N)")
 
 
+MAX_POINTS = 4000   # per drawn line: a figure is about 1,000 pixels wide
+
+
+def envelope(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """What a line shows at figure resolution: each bucket of samples as its min and its max, in
+    time order, so that peaks and chattering stay visible while far fewer points are drawn."""
+    n = len(t)
+    size = -(-n // (max_points // 2))
+    if size <= 1:
+        return t, y
+    m = n // size
+    buckets = y[:m * size].reshape(m, size)
+    lo, hi = buckets.argmin(axis=1), buckets.argmax(axis=1)
+    first, second = np.minimum(lo, hi), np.maximum(lo, hi)
+    base = np.arange(m) * size
+    index = np.column_stack([base + first, base + second]).ravel()
+    index = np.concatenate([index, np.arange(m * size, n)])
+    return t[index], y[index]
+
+
 def _grid(result: RunResult, values, labels: tuple[str, ...], title: str, path: Path,
           limits: list[float] | None = None) -> Path:
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     t = result.time
     for i, ax in enumerate(axes.flat):
-        ax.plot(t, values[:, i], lw=0.8)
+        ax.plot(*envelope(t, values[:, i]), lw=0.8)
         if limits and limits[i] != float("inf"):
             ax.axhline(limits[i], color="tab:red", ls="--", lw=0.8, label=f"limit {limits[i]:g} N")
             ax.legend(loc="best", fontsize=8)
@@ -57,8 +78,8 @@ def plot_rotors(result: RunResult, path: Path, f_max: float) -> Path:
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True, sharey=True)
     t = result.time
     for i, ax in enumerate(axes.flat):
-        ax.plot(t, command[:, i], lw=0.6, color="tab:gray", label="commanded")
-        ax.plot(t, thrust[:, i], lw=0.8, color="tab:blue", label="delivered")
+        ax.plot(*envelope(t, command[:, i]), lw=0.6, color="tab:gray", label="commanded")
+        ax.plot(*envelope(t, thrust[:, i]), lw=0.8, color="tab:blue", label="delivered")
         for level in (0.0, f_max):
             ax.axhline(level, color="tab:red", ls="--", lw=0.8)
         ax.set_ylim(-0.1 * f_max, 1.25 * f_max)

@@ -60,10 +60,11 @@ def write_outputs(result: RunResult, m: metrics_.RunMetrics, out_dir: Path, plot
     return written
 
 
-def run_scenario(path: str | Path, out_dir: Path | None = None, overrides: list[str] | None = None,
+def run_scenario(path: str | Path, out_dir: str | Path | None = None, overrides: list[str] | None = None,
                  simulator: Simulator | None = None, progress: bool = False, plots: bool = True) -> RunOutput:
     scenario = load_scenario(path, overrides)
     result = simulate(scenario, simulator, progress)
     m = metrics_.compute(result)
+    out_dir = Path(out_dir) if out_dir is not None else None
     written = write_outputs(result, m, out_dir, plots, progress) if out_dir is not None else []
     return RunOutput(result, m, out_dir, written)
