@@ -35,8 +35,10 @@ class RunProgress:
             elapsed = time.perf_counter() - self.started
             if k == 0 or elapsed * n / k <= SHOW_AFTER:
                 return
+            # updates come once per block of steps (tens of ms): each is drawn
             self.bar = tqdm(total=self.duration, desc=self.name, bar_format=BAR_FORMAT, file=self.stream,
-                            initial=0.0, dynamic_ncols=True)
+                            initial=done, dynamic_ncols=True, mininterval=0.0, miniters=1)
+            return
         self.bar.update(done - self.bar.n)
 
     def close(self, end_time: float | None = None) -> None:
