@@ -25,6 +25,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, fmu_path
+from .locate import HOW_TO_BUILD
 from .scenario import FMU_SECTIONS, Scenario, ScenarioError
 
 ProgressCallback = Callable[[int, int], None]
@@ -182,7 +183,7 @@ class Simulator:
         """native: step in C (True), in Python (False), or in C when build.py built the loop (None)."""
         self.native = _native_loop() if native is not False else None
         if native and self.native is None:
-            raise FileNotFoundError(f"{NATIVE_LIBRARY}: not found; build it with `python build.py`")
+            raise FileNotFoundError(f"{NATIVE_LIBRARY}: not found; {HOW_TO_BUILD}")
         self.fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
         self.plant = FMU(self.fmus["plant"], "plant")
         self.controller = FMU(self.fmus["controller"], "controller")
