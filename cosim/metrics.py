@@ -46,6 +46,14 @@ class ChannelMetrics:
     max_error_final: float = math.nan   # max |e| over the final window (the last FINAL_FRACTION of the run)
 
 
+# The unit of each ChannelMetrics number; "error" is the channel's error unit (its `unit`: m or deg).
+FIELD_UNITS = {"initial_error": "error", "settling_time_5pct": "s", "settling_time_2pct": "s",
+               "settling_time_band": "s", "band": "error", "rms_error_after": "error", "max_error_after": "error",
+               "peak_input": INPUT_UNIT, "input_variation_per_s": f"{INPUT_UNIT}/s", "time_above_limit": "s",
+               "input_limit": INPUT_UNIT, "time_clamped": "s", "input_roughness_after": INPUT_UNIT,
+               "max_error_final": "error"}
+
+
 @dataclass
 class RotorMetrics:
     rotor: int                      # 1 front, 2 left, 3 back, 4 right (the plant's "+" layout)
@@ -70,7 +78,8 @@ class RunMetrics:
     final_window: float = math.nan   # s: the final window starts here and ends at the stop time
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        """The metrics, and the unit of each channel number ("error": the channel's `unit`)."""
+        return {**asdict(self), "units": {"after": "s", "final_window": "s", "end_time": "s", **FIELD_UNITS}}
 
 
 def _true_x(result: RunResult, i: int) -> np.ndarray:

@@ -85,6 +85,8 @@ def columns_of(models: dict[str, Any]) -> dict[str, Column]:
 
 
 def _patterns(value: Any, known: dict[str, Column]) -> list[str] | None:
+    if isinstance(value, list) and len(value) == 1 and value[0] in ("default", "all"):
+        value = value[0]    # --output-variables all
     if value == "default":
         return None
     if value == "all":

@@ -19,6 +19,7 @@ from typing import Any, Iterable
 ERROR_UNITS = ("m", "deg", "deg", "deg")            # z, phi, theta, psi: the plant's x[i] as displayed
 METRIC_UNITS: dict[str, tuple[str, ...]] = {"after": ("s",), "band": ERROR_UNITS, "input_limit": ("N",) * 4}
 SIMULATION_UNITS = {"start_time": "s", "stop_time": "s", "step": "s"}
+OUTPUT_UNITS = {"interval": "s"}
 PREFIXES = {"p": 1e-12, "n": 1e-9, "u": 1e-6, "µ": 1e-6, "m": 1e-3, "c": 1e-2, "d": 1e-1, "k": 1e3, "M": 1e6}
 BASE_UNITS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
 QUANTITY_RE = re.compile(r"^\s*([-+]?(?:inf|(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?))\s*([^\s\d.+-]\S*)\s*$")
@@ -138,8 +139,8 @@ def _metrics(table: dict[str, Any], units: dict[str, Scale]) -> dict[str, Any]:
     return out
 
 
-def _simulation(table: dict[str, Any], units: dict[str, Scale]) -> dict[str, Any]:
-    return {k: _named(k, v, SIMULATION_UNITS[k], units) if k in SIMULATION_UNITS else v for k, v in table.items()}
+def _times(table: dict[str, Any], kept: dict[str, str], units: dict[str, Scale]) -> dict[str, Any]:
+    return {k: _named(k, v, kept[k], units) if k in kept else v for k, v in table.items()}
 
 
 def resolve(data: dict[str, Any], models: dict[str, Any]) -> dict[str, Any]:
@@ -149,7 +150,9 @@ def resolve(data: dict[str, Any], models: dict[str, Any]) -> dict[str, Any]:
     units = unit_table(models.values())
     out = dict(data)
     convert_table = {**{s: (lambda t, m=m: _section(t, m, units)) for s, m in models.items()},
-                     "metrics": lambda t: _metrics(t, units), "simulation": lambda t: _simulation(t, units)}
+                     "metrics": lambda t: _metrics(t, units),
+                     "simulation": lambda t: _times(t, SIMULATION_UNITS, units),
+                     "output": lambda t: _times(t, OUTPUT_UNITS, units)}
     for section, convert_section in convert_table.items():
         if isinstance(data.get(section), dict):
             try:

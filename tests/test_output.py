@@ -54,6 +54,7 @@ def test_default_variables_are_outputs_and_locals_and_all_adds_the_inputs(sim):
     assert "controller.x[1]" not in names and "plant.u[1]" not in names   # inputs: the other FMU's outputs
     everything = [c.name for c in output_table(run(sim, 'output.variables="all"'))[0]]
     assert everything == run(sim).columns
+    assert [c.name for c in output_table(run(sim, 'output.variables=["all"]'))[0]] == everything   # --output-variables all
 
 
 def test_glob_patterns_choose_columns_and_brackets_are_literal(sim):

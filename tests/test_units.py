@@ -49,10 +49,10 @@ def test_scenario_values_with_units_are_the_same_as_bare_si_numbers():
 
 
 def test_whole_arrays_and_simulation_times_take_units():
-    s = scenario("paper", 'plant.x0=[0, "5.73 deg", "-11.6 deg", 0.1]', 'simulation.step="1 ms"',
+    s = scenario("paper", 'plant.x0=[0, "5.73 deg", "-11.6 deg", 0.1]', 'simulation.step="1 ms"', 'output.interval="10 ms"',
                  'simulation.stop_time="4 s"', 'controller.ref_amp=["0 m", "20 deg", "20 deg", "20 deg"]')
     assert s.plant["x0[3]"] == pytest.approx(-11.6 / DEG, rel=1e-15) and s.plant["x0[4]"] == 0.1
-    assert s.step == pytest.approx(1e-3, rel=1e-15) and s.stop_time == 4.0
+    assert s.step == pytest.approx(1e-3, rel=1e-15) and s.stop_time == 4.0 and s.output.every == 10
     assert s.controller["ref_amp[2]"] == pytest.approx(20 / DEG, rel=1e-15)
 
 
@@ -77,3 +77,10 @@ def test_wrong_units_fail_with_a_sentence_naming_the_key(override, message):
 def test_a_number_without_its_unit_is_refused(table):
     with pytest.raises(UnitError, match="is a Real"):
         convert("5.73", "rad", table)
+
+
+def test_metrics_json_states_the_unit_of_every_channel_number():
+    import dataclasses
+    from cosim.metrics import ChannelMetrics, FIELD_UNITS
+    numbers = {f.name for f in dataclasses.fields(ChannelMetrics)} - {"channel", "unit"}
+    assert set(FIELD_UNITS) == numbers
