@@ -1,14 +1,18 @@
 # The set-up of the README, in one place:
 #   make setup   .venv from requirements.lock (exact pins), the project installed into it (editable,
-#                with the `cosim` command), and the FMUs and cosim's native loop built (build/)
+#                with the `cosim` command), the toolchains (below) and the FMUs and cosim's native loop
+#                built (build/)
 #   make paper   make setup, then the paper's scenario
 #   make test    make setup, then the whole test suite
+# make toolchains installs (apt-get, only what is missing) mingw-w64 and Wine: the
+# win64 binaries and their test need them. make cross-check writes the FMI
+# cross-check package (build/cross-check/).
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip install --quiet --disable-pip-version-check
 
-.PHONY: setup fmus paper test clean
+.PHONY: setup toolchains fmus paper test cross-check clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock setup.py
 	$(PYTHON) -m venv $(VENV)
@@ -16,7 +20,10 @@ $(VENV)/.installed: pyproject.toml requirements.lock setup.py
 	$(PIP) --no-deps --no-build-isolation -e .
 	touch $@
 
-setup: $(VENV)/.installed
+toolchains:
+	tools/install-toolchains.sh
+
+setup: $(VENV)/.installed toolchains
 	$(PY) build.py
 
 fmus: setup
@@ -26,6 +33,9 @@ paper: setup
 
 test: setup
 	$(PY) -m pytest -q
+
+cross-check: fmus
+	$(PY) tools/cross_check.py
 
 clean:
 	rm -rf build results
