@@ -124,3 +124,11 @@ def test_the_command_line_chooses_variables_interval_and_format(tmp_path: Path):
                             str(tmp_path / "q"), "--set", "simulation.stop_time=1", "--no-plots", "--quiet"],
                            cwd=ROOT, capture_output=True, text=True)
     assert quiet.returncode == 0 and quiet.stderr == ""
+
+
+def test_run_help_names_the_output_options():
+    out = subprocess.run([sys.executable, "-m", "cosim", "run", "--help"], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0
+    for option in ("--output-variables", "--output-every", "--output-interval", "--format"):
+        assert option in out.stdout
+    assert "parquet" in out.stdout and "mat" in out.stdout
