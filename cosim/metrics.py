@@ -16,8 +16,12 @@ import numpy as np
 from .master import RunResult
 from .text import number, table as aligned
 
+from .units import ERROR_UNITS
+
 CHANNELS = ("z", "phi", "theta", "psi")
-ERROR_UNITS = ("m", "deg", "deg", "deg")
+CHANNEL_LABELS = {"z": "z", "phi": "φ (phi)", "theta": "θ (theta)", "psi": "ψ (psi)"}   # for pictures
+INPUT_UNIT = "N"   # every u_i, as the paper plots them
+FINAL_FRACTION = 0.25   # the final window: the last quarter of the run (a campaign's "holds" needs |e| <= band there)
 TO_DISPLAY = (1.0, 180.0 / math.pi, 180.0 / math.pi, 180.0 / math.pi)
 
 
@@ -39,6 +43,15 @@ class ChannelMetrics:
     time_clamped: float = 0.0       # s the controller clamped u (limit_u): u != u_unsat
     input_roughness_after: float = math.nan   # N: RMS of u's second difference over t >= after (chattering,
                                               # blind to the smooth part of u that tracking needs)
+    max_error_final: float = math.nan   # max |e| over the final window (the last FINAL_FRACTION of the run)
+
+
+# The unit of each ChannelMetrics number; "error" is the channel's error unit (its `unit`: m or deg).
+FIELD_UNITS = {"initial_error": "error", "settling_time_5pct": "s", "settling_time_2pct": "s",
+               "settling_time_band": "s", "band": "error", "rms_error_after": "error", "max_error_after": "error",
+               "peak_input": INPUT_UNIT, "input_variation_per_s": f"{INPUT_UNIT}/s", "time_above_limit": "s",
+               "input_limit": INPUT_UNIT, "time_clamped": "s", "input_roughness_after": INPUT_UNIT,
+               "max_error_final": "error"}
 
 
 @dataclass
@@ -62,9 +75,11 @@ class RunMetrics:
     after: float
     channels: list[ChannelMetrics]
     rotors: list[RotorMetrics] = field(default_factory=list)   # empty unless the plant is in rotor mode
+    final_window: float = math.nan   # s: the final window starts here and ends at the stop time
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        """The metrics, and the unit of each channel number ("error": the channel's `unit`)."""
+        return {**asdict(self), "units": {"after": "s", "final_window": "s", "end_time": "s", **FIELD_UNITS}}
 
 
 def _true_x(result: RunResult, i: int) -> np.ndarray:
@@ -162,10 +177,22 @@ def compute(result: RunResult) -> RunMetrics:
     t, e, u = result.time, errors(result), inputs(result)
     channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
                 for i in range(4)]
+    final = final_window(result.scenario.start_time, result.scenario.stop_time)
     for i, c in enumerate(channels):
         c.time_clamped = _time_clamped(result, i)
+        c.max_error_final = _max_after(t, e[:, i], final)
     return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels,
-                      rotor_metrics(result))
+                      rotors=rotor_metrics(result), final_window=final)
+
+
+def final_window(start: float, stop: float) -> float:
+    """Where the final window of a run from start to stop begins."""
+    return stop - FINAL_FRACTION * (stop - start)
+
+
+def _max_after(t: np.ndarray, e: np.ndarray, start: float) -> float:
+    late = t >= start - 1e-9 * max(1.0, abs(start))   # a communication point on the window's start is in it
+    return float(np.max(np.abs(e[late]))) if late.any() else math.nan
 
 
 def _fmt(x: float | None) -> str:
@@ -185,6 +212,7 @@ def table(metrics: RunMetrics) -> str:
         ("peak |u| (N)", lambda c: _fmt(c.peak_input)),
         ("TV(u)/s (N/s)", lambda c: _fmt(c.input_variation_per_s)),
         (f"rough(u) t>={_fmt(metrics.after)} s (N)", lambda c: _fmt(c.input_roughness_after)),
+        (f"max |e| last {100 * FINAL_FRACTION:g} % (t>={_fmt(metrics.final_window)} s)", lambda c: f"{_fmt(c.max_error_final)} {c.unit}"),
         ("t above limit (s)", lambda c: f"{_fmt(c.time_above_limit)} [{_fmt(c.input_limit)} N]"),
     ]
     if any(c.time_clamped > 0 for c in metrics.channels):   # only when the controller's limits acted
