@@ -2,7 +2,7 @@
 #ifndef CONTROLLER_MODEL_H
 #define CONTROLLER_MODEL_H
 
-#define N_DOF 4
+#include "quadrotor.h"
 
 typedef struct {
     double e2_0[N_DOF];     // e2(0), from the inputs at fmi2ExitInitializationMode

@@ -166,12 +166,12 @@ static void stepContext(const ModelVariables *p, double t, StepContext *ctx) {
 // Accelerations of Eq. (1) at state X with the generalized inputs ua (u, or what the rotors deliver).
 static void accelerations(const ModelVariables *p, const double X[N_STATES], const double ua[N_DOF],
                           const double d[N_DOF], double a[N_DOF]) {
-    const double phi = X[1], theta = X[2];
-    const double phidot = X[5], thetadot = X[6], psidot = X[7];
-    a[0] = -p->g_grav + cos(theta) * cos(phi) / p->m * p->b[0] * ua[0] + d[0];
-    a[1] = thetadot * psidot * (p->Jy - p->Jz) / p->Jx + p->l / p->Jx * p->b[1] * ua[1] + d[1];
-    a[2] = phidot * psidot * (p->Jz - p->Jx) / p->Jy + p->l / p->Jy * p->b[2] * ua[2] + d[2];
-    a[3] = thetadot * phidot * (p->Jx - p->Jy) / p->Jz + yawArm(p) / p->Jz * p->b[3] * ua[3] + d[3];
+    const Airframe frame = { p->m, p->l, p->Jx, p->Jy, p->Jz, p->yaw_uses_l };
+    double f[N_DOF], go[N_DOF];
+    int i;
+    quadDrift(&frame, p->g_grav, X + N_DOF, f);
+    quadInputGain(&frame, X[PHI], X[THETA], go);
+    for (i = 0; i < N_DOF; i++) a[i] = f[i] + go[i] * p->b[i] * ua[i] + d[i];
 }
 
 static void derivatives(const void *context, double t, const double *X, double *dX) {

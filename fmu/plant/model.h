@@ -3,7 +3,7 @@
 #ifndef PLANT_MODEL_H
 #define PLANT_MODEL_H
 
-#define N_DOF 4
+#include "quadrotor.h"
 #define N_MOTION (2 * N_DOF)
 #define N_STATES (N_MOTION + 4)
 
