@@ -30,7 +30,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
-MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller"}
+MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller",
+          "PidController": "pid",
+          "SmcController": "smc"}
 GUID_PLACEHOLDER = "@GUID@"
 GUID_NAMESPACE = uuid.UUID("6f1c2b9e-3d7a-4e55-9a61-7b0c1d2e3f40")
 C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
@@ -354,7 +356,7 @@ table{{border-collapse:collapse}}</style></head>
 <body><h1>{iface.model}</h1><p>{desc}</p>
 <p>FMI 2.0 Co-Simulation, GUID {iface.guid}. Every default is the value of Ton and MacKunis,
 "Robust Attitude Tracking Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012,
-Section V. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
+Section V, or, for a baseline controller's gains, the rule its description names. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
 internal steps of at most h_int.</p>
 <table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
 <th>default</th><th>unit</th><th>description</th></tr>

@@ -178,12 +178,14 @@ class Loop:
 class Simulator:
     """Both FMUs, extracted and instantiated once, reused for every run."""
 
-    def __init__(self, fmu_dir: Path | None = None, native: bool | None = None):
-        """native: step in C (True), in Python (False), or in C when build.py built the loop (None)."""
+    def __init__(self, fmu_dir: Path | None = None, native: bool | None = None, fmus: dict[str, Path] | None = None):
+        """native: step in C (True), in Python (False), or in C when build.py built the loop (None);
+        fmus: "plant"/"controller" -> .fmu path, e.g. a baseline controller in RiseController's place
+        (default: the built FMUs of FMU_SECTIONS in fmu_dir)."""
         self.native = _native_loop() if native is not False else None
         if native and self.native is None:
             raise FileNotFoundError(f"{NATIVE_LIBRARY}: not found; build it with `python build.py`")
-        self.fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
+        self.fmus = dict(fmus) if fmus else {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
         self.plant = FMU(self.fmus["plant"], "plant")
         self.controller = FMU(self.fmus["controller"], "controller")
         self.loop = Loop(self.plant, self.controller)

@@ -3,7 +3,7 @@
 // airframe (m, l, Jx, Jy, Jz, yaw_uses_l), the same reference (reference,
 // ref_*, x_d_in, x_d_dot_in), the same measurements (x, xdot), alpha1, h_int
 // and the same input limits (limit_u, u_min, u_max), so these functions read
-// them from any controller's ModelVariables. Include after model_api.h.
+// them from any controller's ModelVariables (anti_windup.h: those with an integral). Include after model_api.h.
 #ifndef CONTROLLER_COMMON_H
 #define CONTROLLER_COMMON_H
 
@@ -36,11 +36,13 @@ static inline void ctrlReference(const ModelVariables *p, double t, double xd[N_
     }
 }
 
-// e1 and e2 against the reference at t, from the held measurements.
-static inline void ctrlFilteredError(const ModelVariables *p, double t, double e1[N_DOF], double e2[N_DOF]) {
+// e1 and e2 = e1dot + alpha1 e1 against the reference at t, from the held
+// measurements (alpha1 = 0 gives e1dot).
+static inline void ctrlErrors(const ModelVariables *p, double t, const double alpha1[N_DOF],
+                              double e1[N_DOF], double e2[N_DOF]) {
     double xd[N_DOF], xdDot[N_DOF];
     ctrlReference(p, t, xd, xdDot);
-    quadErrors(p->x, p->xdot, xd, xdDot, p->alpha1, e1, e2);
+    quadErrors(p->x, p->xdot, xd, xdDot, alpha1, e1, e2);
 }
 
 // The diagonal of the nominal g_o(x) at the measured attitude.
@@ -83,21 +85,6 @@ static inline int ctrlCheckLimits(const ModelVariables *p, const Logger *log) {
                      i + 1, p->u_min[i], i + 1, p->u_max[i]);
             ok = 0;
         }
-    }
-    return ok;
-}
-
-// anti_windup in 0..2 and k_aw >= 0 (the controllers with an integral).
-static inline int ctrlCheckAntiWindup(const ModelVariables *p, const Logger *log) {
-    int ok = 1;
-    if (p->anti_windup < 0 || p->anti_windup > 2) {
-        logError(log, "Parameter anti_windup = %d is not allowed: it must be in 0..2 "
-                 "(0 none, 1 conditional integration, 2 back-calculation).", (int)p->anti_windup);
-        ok = 0;
-    }
-    if (!(p->k_aw >= 0)) {
-        logError(log, "Parameter k_aw = %g 1/s is not allowed: it must be >= 0.", p->k_aw);
-        ok = 0;
     }
     return ok;
 }

@@ -23,6 +23,7 @@
 
 #include "model_api.h"
 #include "controller_common.h"
+#include "anti_windup.h"
 
 static double sgn(double a) { return (a > 0) - (a < 0); }
 
@@ -47,7 +48,7 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
 void modelInitialize(ModelData *md) {
     double e1[N_DOF];
     int i;
-    ctrlFilteredError(&md->var, md->time, e1, md->state.e2_0);
+    ctrlErrors(&md->var, md->time, md->var.alpha1, e1, md->state.e2_0);
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
 }
 
@@ -77,15 +78,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
 static double integrand(const ModelData *md, int i, double e2, const double go[N_DOF]) {
     const ModelVariables *p = &md->var;
     const double q = (p->k1[i] + 1.0) * p->alpha2[i] * e2 + p->beta[i] * sgn(e2);
-    double v, u;
-    if (!p->limit_u || p->anti_windup == 0) return q;
-    v = lawV(md, i, e2);
-    u = v / go[i];
-    if (p->anti_windup == 1) {
-        const int pushesOut = (u > p->u_max[i] && q < 0) || (u < p->u_min[i] && q > 0);
-        return pushesOut ? 0.0 : q;
-    }
-    return q + p->k_aw * (v - go[i] * ctrlClamp(p, i, u));
+    return ctrlAntiWindup(p, i, q, lawV(md, i, e2), go[i]);
 }
 
 fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
@@ -93,7 +86,7 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
     (void)log;
-    ctrlFilteredError(p, md->time, e1, e2);
+    ctrlErrors(p, md->time, p->alpha1, e1, e2);
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) ctrlNominalGain(p, go);
     for (i = 0; i < N_DOF; i++) md->state.I[i] += h * integrand(md, i, e2[i], go);
