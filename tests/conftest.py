@@ -15,14 +15,14 @@ from typing import Callable, Iterator, Mapping
 
 import pytest
 
-from fmu_support import CONTROLLER, PLANT, Fmu, Instance, initialize, instantiate, load_fmu
+from fmu_support import CONTROLLER, CONTROLLERS, PID, PLANT, SMC, Fmu, Instance, initialize, instantiate, load_fmu
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="session")
 def fmu_paths() -> dict[str, Path]:
-    """build/fmus/<Model>.fmu of both models, built once per session."""
+    """build/fmus/<Model>.fmu of every model, built once per session."""
     given = os.environ.get("QRISE_FMU_DIR")
     if given:
         folder = Path(given)
@@ -31,7 +31,7 @@ def fmu_paths() -> dict[str, Path]:
         if result.returncode != 0:
             pytest.fail(f"build.py failed:\n{result.stderr}", pytrace=False)
         folder = ROOT / "build" / "fmus"
-    return {name: folder / f"{name}.fmu" for name in (PLANT, CONTROLLER)}
+    return {name: folder / f"{name}.fmu" for name in (PLANT, *CONTROLLERS)}
 
 
 @pytest.fixture(scope="session")
@@ -48,6 +48,16 @@ def plant(fmus: dict[str, Fmu]) -> Fmu:
 @pytest.fixture(scope="session")
 def controller(fmus: dict[str, Fmu]) -> Fmu:
     return fmus[CONTROLLER]
+
+
+@pytest.fixture(scope="session")
+def pid(fmus: dict[str, Fmu]) -> Fmu:
+    return fmus[PID]
+
+
+@pytest.fixture(scope="session")
+def smc(fmus: dict[str, Fmu]) -> Fmu:
+    return fmus[SMC]
 
 
 NewInstance = Callable[..., Instance]

@@ -21,6 +21,8 @@ from fmpy.model_description import ModelDescription, ScalarVariable, read_model_
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 LAST_SUCCESSFUL_TIME, TERMINATED = 2, 3   # fmi2StatusKind
 PLANT, CONTROLLER = "QuadrotorPlant", "RiseController"
+PID, SMC = "PidController", "SmcController"
+CONTROLLERS = [CONTROLLER, PID, SMC]   # the same inputs x, xdot and output u: each drops into the loop
 
 
 @dataclass(frozen=True)

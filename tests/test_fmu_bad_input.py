@@ -11,10 +11,10 @@ import random
 import pytest
 from fmpy.fmi2 import fmi2FMUstate, fmi2Real, fmi2Boolean, fmi2ValueReference
 
-from fmu_support import (CONTROLLER, DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, PLANT, TERMINATED,
+from fmu_support import (CONTROLLER, CONTROLLERS, DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, PID, PLANT, SMC, TERMINATED,
                          capturing_callbacks, vector)
 
-MODELS = [PLANT, CONTROLLER]
+MODELS = [PLANT, *CONTROLLERS]
 ILLEGAL = "Illegal call sequence"
 
 
@@ -152,7 +152,9 @@ def test_nan_and_inf_into_every_input_and_parameter(fmus, new, model, bad):
     assert _doStep(inst) == OK
 
 
-def test_integer_out_of_range_names_the_variable(controller, new):
+@pytest.mark.parametrize("model", CONTROLLERS)
+def test_integer_out_of_range_names_the_variable(fmus, new, model):
+    controller = fmus[model]
     inst = new(controller, init=False)
     inst.slave.enterInitializationMode()
     assert inst.status_of(inst.slave.setInteger, [controller.vr("reference")], [7]) == ERROR
@@ -165,8 +167,14 @@ PLANT_BAD = [("m", 0.0, "kg"), ("m", -6.8, "kg"), ("l", 0.0, "m"), ("Jx", -1.0, 
              ("Jz", -0.011, "kg m2"), ("b[1]", 0.0, ""), ("b[3]", -0.7, ""), ("sigma_d[2]", -0.5, "rad/s2"),
              ("T_d", 0.0, "s"), ("T_d", -0.01, "s"), ("h_int", 0.0, "s"), ("h_int", -0.001, "s"),
              ("g_grav", 0.0, "m/s2")]
-CONTROLLER_BAD = [("m", 0.0, "kg"), ("l", -0.5, "m"), ("Jx", 0.0, "kg m2"), ("Jy", -1.0, "kg m2"),
-                  ("Jz", 0.0, "kg m2"), ("h_int", 0.0, "s"), ("k1[2]", -1.0, "1/s"), ("alpha1[1]", 0.0, "1/s")]
+SHARED_BAD = [("m", 0.0, "kg"), ("l", -0.5, "m"), ("Jx", 0.0, "kg m2"), ("Jy", -1.0, "kg m2"),
+              ("Jz", 0.0, "kg m2"), ("h_int", 0.0, "s")]
+CONTROLLER_BAD = [(CONTROLLER, *bad) for bad in SHARED_BAD + [("k1[2]", -1.0, "1/s"), ("alpha1[1]", 0.0, "1/s")]] \
+    + [(PID, *bad) for bad in SHARED_BAD] + [(SMC, *bad) for bad in SHARED_BAD + [("alpha1[3]", 0.0, "1/s")]]
+# Gains that may be 0 but not negative, and SMC's epsilon in [0, 1).
+CONTROLLER_NEGATIVE = [(PID, "Kp[1]", -1.0, "1/s2"), (PID, "Ki[3]", -0.5, "1/s3"), (PID, "Kd[4]", -2.0, "1/s"),
+                       (PID, "g_grav", -9.81, "m/s2"), (SMC, "K[2]", -1.0, "rad/s2"), (SMC, "phi_bl[1]", -0.1, "m/s"),
+                       (SMC, "g_grav", -1.0, "m/s2")]
 
 
 def _rejected_then_corrected(inst, name, bad, unit, verb):
@@ -187,9 +195,34 @@ def test_plant_rejects_non_physical_parameters(plant, new, name, bad, unit):
     _rejected_then_corrected(new(plant, init=False), name, bad, unit, "must be >")
 
 
-@pytest.mark.parametrize("name, bad, unit", CONTROLLER_BAD)
-def test_controller_rejects_non_physical_parameters(controller, new, name, bad, unit):
-    _rejected_then_corrected(new(controller, init=False), name, bad, unit, "must be > 0")
+@pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_BAD)
+def test_controller_rejects_non_physical_parameters(fmus, new, model, name, bad, unit):
+    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be > 0")
+
+
+@pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_NEGATIVE)
+def test_baselines_reject_negative_gains(fmus, new, model, name, bad, unit):
+    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be >= 0")
+
+
+def test_smc_rejects_an_epsilon_of_one(smc, new):
+    """epsilon = 1 would divide by zero in K_s = (K + epsilon |v_eq|)/(1 - epsilon); the XML's max
+    refuses it at the setter, the model's check names it if the XML allowed it."""
+    inst = new(smc, init=False)
+    inst.slave.enterInitializationMode()
+    assert inst.status_of(inst.slave.setReal, [smc.vr("epsilon")], [1.0]) == ERROR
+    assert "epsilon" in inst.last()
+
+
+@pytest.mark.parametrize("model", [CONTROLLER, PID])
+def test_anti_windup_out_of_range_is_refused(fmus, new, model):
+    fmu = fmus[model]
+    inst = new(fmu, init=False)
+    inst.slave.enterInitializationMode()
+    assert inst.status_of(inst.slave.setReal, [fmu.vr("k_aw")], [-1.0]) == ERROR
+    assert "k_aw" in inst.last()
+    assert inst.status_of(inst.slave.setInteger, [fmu.vr("anti_windup")], [3]) == ERROR
+    assert "anti_windup" in inst.last()
 
 
 def test_every_fault_gets_its_own_sentence(plant, new):
@@ -245,7 +278,7 @@ def states(fmus, new):
 @pytest.mark.parametrize("model", MODELS)
 def test_deserializing_bad_states(fmus, new, states, model):
     inst = new(fmus[model])
-    good, other = states[model], states[PLANT if model == CONTROLLER else CONTROLLER]
+    good, other = states[model], states[CONTROLLER if model == PLANT else PLANT]
     rng = random.Random(2012)
     cases = [
         (good[:-1], "a state of"), (good[:40], "is truncated"), (b"", "is truncated"),
@@ -306,7 +339,9 @@ def test_pitch_reaching_pi_over_2_names_theta(plant, new):
     assert inst.last().startswith("Assumption 1 violated: |theta| reached pi/2")
 
 
-def test_controller_refuses_a_singular_measurement(controller, new):
+@pytest.mark.parametrize("model", CONTROLLERS)
+def test_controller_refuses_a_singular_measurement(fmus, new, model):
+    controller = fmus[model]
     inst = new(controller)
     inst.slave.setReal([controller.vr("x[2]")], [math.pi / 2])
     assert inst.status_of(inst.slave.getReal, [controller.vr("u[1]")]) == ERROR

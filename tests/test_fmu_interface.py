@@ -7,9 +7,9 @@ import math
 import pytest
 from fmpy.validation import validate_fmu
 
-from fmu_support import CONTROLLER, ERROR, OK, PLANT
+from fmu_support import CONTROLLERS, ERROR, OK, PLANT
 
-MODELS = [PLANT, CONTROLLER]
+MODELS = [PLANT, *CONTROLLERS]
 
 
 @pytest.mark.parametrize("model", MODELS)
