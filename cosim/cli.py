@@ -52,6 +52,17 @@ def _campaign(args: argparse.Namespace) -> int:
     return EXIT_OK if result.ok else EXIT_FAILED
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from .compare import compare, parse_controllers, table, write
+    path = Path(args.scenario)
+    comparison = compare(path, parse_controllers(args.controllers), args.set)
+    out = Path(args.out) if args.out else Path("results") / "compare" / path.stem
+    written = write(comparison, out, plots=not args.no_plots)
+    print(table(comparison))
+    print(f"wrote {', '.join(written)} to {out}/")
+    return EXIT_OK if comparison.ok else EXIT_FAILED
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m cosim",
@@ -99,6 +110,23 @@ def build_parser() -> argparse.ArgumentParser:
     campaign.add_argument("--no-plots", action="store_true", help="skip the plots")
     campaign.add_argument("--quiet", action="store_true", help="no progress bar")
     campaign.set_defaults(handler=_campaign)
+    compare = sub.add_parser("compare", help="one scenario with RISE, PID and sliding mode: one table, compare.json, "
+                                             "overlaid plots",
+                             description="Run a scenario with each controller FMU in RiseController's place "
+                                         "(rise, pid, smc); [controller] keys apply to every controller that has "
+                                         "them, the baselines' gains follow from RISE's (see cosim/compare.py), "
+                                         "[pid]/[smc]/[rise] sections and --set pid.NAME=VALUE set one controller's "
+                                         "own. Print one table, write compare.json, errors.png, inputs.png and "
+                                         "inputs-detail.png. Exit 0 when every run ends OK, 1 when one ends in "
+                                         "Discard or Error (everything is still written), 2 on bad input.")
+    compare.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
+    compare.add_argument("--controllers", default="rise,pid,smc", metavar="LIST",
+                         help="comma-separated, from rise, pid, smc (default rise,pid,smc)")
+    compare.add_argument("--out", metavar="DIR", help="output folder (default results/compare/<scenario file name>)")
+    compare.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
+                         help="as for run, plus rise.NAME, pid.NAME, smc.NAME for one controller (repeatable)")
+    compare.add_argument("--no-plots", action="store_true", help="skip the figures")
+    compare.set_defaults(handler=_compare)
     return parser
 
 

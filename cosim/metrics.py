@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
+from typing import Callable
 
 import numpy as np
 
@@ -173,8 +174,8 @@ def _fmt(x: float | None) -> str:
     return number(x, missing="never")
 
 
-def table(metrics: RunMetrics) -> str:
-    """The metrics as a plain-text table, one column per channel."""
+def metric_rows(metrics: RunMetrics) -> list[tuple[str, Callable[[ChannelMetrics], str]]]:
+    """The table's rows: a label and how one channel's cell reads."""
     rows = [
         ("initial error", lambda c: f"{_fmt(c.initial_error)} {c.unit}"),
         ("settling 5 % (s)", lambda c: _fmt(c.settling_time_5pct)),
@@ -189,13 +190,22 @@ def table(metrics: RunMetrics) -> str:
     ]
     if any(c.time_clamped > 0 for c in metrics.channels):   # only when the controller's limits acted
         rows.append(("t u clamped (s)", lambda c: _fmt(c.time_clamped)))
+    return rows
+
+
+def status_line(metrics: RunMetrics) -> str:
+    return metrics.status + (f" at t = {metrics.end_time:.4f} s: {metrics.message}" if metrics.message else "")
+
+
+def table(metrics: RunMetrics) -> str:
+    """The metrics as a plain-text table, one column per channel."""
+    rows = metric_rows(metrics)
     header = ["", *CHANNELS]
     body = [[label, *(f(c) for c in metrics.channels)] for label, f in rows]
     lines = [f"scenario {metrics.scenario}", *aligned([header, *body])]
     if metrics.rotors:
         lines += aligned(_rotor_rows(metrics.rotors))
-    status = f"status: {metrics.status}" + (f" at t = {metrics.end_time:.4f} s: {metrics.message}" if metrics.message else "")
-    return "\n".join([*lines, status])
+    return "\n".join([*lines, f"status: {status_line(metrics)}"])
 
 
 def _rotor_rows(rotors: list[RotorMetrics]) -> list[list[str]]:

@@ -71,6 +71,7 @@ class ParameterInfo:
     type: str
     min: float
     max: float
+    start: Any = None     # the modelDescription's start value, typed
 
 
 @dataclass(frozen=True)
@@ -90,10 +91,16 @@ def _interface(path: str, mtime_ns: int) -> Interface:
         if v.causality == "parameter":
             lo = float(v.min) if v.min is not None else -math.inf
             hi = float(v.max) if v.max is not None else math.inf
-            parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi)
+            parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi, _start(v.type, v.start))
         if v.type == "Real" and v.causality in RECORDED:
             recorded.add(v.name)
     return Interface(parameters, frozenset(recorded))
+
+
+def _start(type_: str, text: str | None) -> Any:
+    if text is None:
+        return None
+    return str(text).lower() == "true" if type_ == "Boolean" else int(text) if type_ == "Integer" else float(text)
 
 
 def _read(fmu: Path) -> Interface:

@@ -1,0 +1,192 @@
+"""RISE against its baselines: one scenario run with each controller FMU in RiseController's place.
+
+A scenario file's [controller] section is RiseController's, as for `cosim run`
+(it must parse as an ordinary scenario). For each compared controller:
+
+1. every [controller] key that the controller also has (the nominal m, l, J,
+   yaw_uses_l, the reference, alpha1, the input limits, the anti-windup, h_int)
+   applies to it as written; RISE's own gains (k1, alpha2, beta, v0) do not;
+2. its gains follow from RISE's by the documented rule (`baseline_gains`), so
+   a scenario that raises k1 raises the PID's gains with it;
+3. a section named after the controller, [rise], [pid] or [smc], sets that
+   controller's own parameters last (checked against its modelDescription),
+   e.g. `[smc] phi_bl = [0.05, 0.01, 0.01, 0.01]`; `--set pid.Kp[1]=3` too.
+
+The gain rule. Without its robust term beta sgn(e2), RISE's Eq. (16) in its
+integral form is v = v(0) - (k1+1)(e1dot + (alpha1+alpha2) e1 + alpha1 alpha2
+integral(e1)) + const: a PID with Kd = k1+1, Kp = (k1+1)(alpha1+alpha2), Ki =
+(k1+1) alpha1 alpha2, the same closed-loop poles on the nominal plant. The
+PID gets exactly those: the comparison shows what the sgn term buys. The
+sliding-mode controller switches on RISE's own surface s = e2 (the same
+alpha1) with K = beta, the disturbance bound RISE's (19) is checked against,
+and its default epsilon = 0.5 (Assumption 4 with the paper's 20-50 %).
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import metrics as metrics_
+from .fmu import fmu_path
+from .master import RunResult, Simulator
+from .metrics import CHANNELS, RunMetrics, metric_rows, status_line
+from .results import _json_safe
+from .scenario import (ELEMENT_RE, FMU_SECTIONS, Scenario, ScenarioError, apply_overrides, interface, parse,
+                       read_toml)
+from .text import table as aligned
+
+# Short name -> model (modelDescription/<Model>.xml, build/fmus/<Model>.fmu).
+CONTROLLERS = {"rise": "RiseController", "pid": "PidController", "smc": "SmcController"}
+DEFAULT = ("rise", "pid", "smc")
+
+
+@dataclass
+class Comparison:
+    scenario: str
+    source: str
+    names: list[str]                         # the controllers, in the order asked for
+    runs: dict[str, RunResult]
+    metrics: dict[str, RunMetrics]
+    parameters: dict[str, dict[str, Any]]    # what the comparison set on each controller
+    skipped: dict[str, list[str]] = field(default_factory=dict)   # [controller] keys a controller lacks
+
+    @property
+    def ok(self) -> bool:
+        return all(m.status == "OK" for m in self.metrics.values())
+
+
+def parse_controllers(text: str) -> list[str]:
+    """'rise,pid' -> ['rise', 'pid']; an unknown or repeated name is a ScenarioError."""
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    for n in names:
+        if n not in CONTROLLERS:
+            raise ScenarioError(f"--controllers {text!r}: {n!r} is not a controller; allowed: {', '.join(CONTROLLERS)}")
+    if not names or len(set(names)) != len(names):
+        raise ScenarioError(f"--controllers {text!r}: name each controller once, e.g. rise,pid,smc")
+    return names
+
+
+def _vector(values: dict[str, Any], defaults: dict[str, Any], base: str) -> np.ndarray:
+    return np.array([float(values.get(f"{base}[{i}]", defaults[f"{base}[{i}]"])) for i in range(1, 5)])
+
+
+def baseline_gains(name: str, rise: dict[str, Any], rise_defaults: dict[str, Any]) -> dict[str, float]:
+    """The baseline's gains from RISE's (element name -> value), by the rule in the module's docstring."""
+    k1, alpha1, alpha2, beta = (_vector(rise, rise_defaults, b) for b in ("k1", "alpha1", "alpha2", "beta"))
+    gains = {"pid": {"Kd": k1 + 1, "Kp": (k1 + 1) * (alpha1 + alpha2), "Ki": (k1 + 1) * alpha1 * alpha2},
+             "smc": {"K": beta, "alpha1": alpha1}}.get(name, {})
+    return {f"{base}[{i + 1}]": float(v[i]) for base, v in gains.items() for i in range(4)}
+
+
+def _has(key: str, params: dict[str, Any]) -> bool:
+    """A scenario key (an element or a whole array) the controller has."""
+    return key in params or any((m := ELEMENT_RE.match(n)) and m.group(1) == key for n in params)
+
+
+def split_overrides(overrides: list[str]) -> tuple[list[str], dict[str, list[str]]]:
+    """--set values for the scenario and, by controller, for its own section (pid.Kp[1]=3)."""
+    common, own = [], {n: [] for n in CONTROLLERS}
+    for text in overrides:
+        section = text.split(".", 1)[0].strip()
+        (own[section] if section in own else common).append(text)
+    return common, own
+
+
+def _own_section(data: dict[str, Any], name: str, overrides: list[str]) -> dict[str, Any]:
+    section = data.get(name, {})
+    if not isinstance(section, dict):
+        raise ScenarioError(f"[{name}]: must be a table")
+    renamed = [f"controller.{text.split('.', 1)[1]}" for text in overrides]
+    return apply_overrides({"controller": dict(section)}, renamed)["controller"]
+
+
+def _check_own(source: str, name: str, own: dict[str, Any], fmus: dict[str, Path]) -> None:
+    """A [pid]/[smc]/[rise] section alone against its controller, its errors naming that section."""
+    try:
+        parse({"controller": own}, source, fmus)
+    except ScenarioError as error:
+        raise ScenarioError(str(error).replace("[controller]", f"[{name}]", 1)) from None
+
+
+@dataclass
+class Plan:
+    """One controller's run: its FMUs, its checked scenario, what it was given and what not."""
+    fmus: dict[str, Path]
+    scenario: Scenario
+    parameters: dict[str, Any]
+    skipped: list[str]
+
+
+def plan(path: str | Path, names: list[str], overrides: list[str] | None = None,
+         fmu_dir: Path | None = None) -> dict[str, Plan]:
+    """Every run checked before any runs: bad input is one ScenarioError naming the file and key."""
+    path = Path(path)
+    common, own_sets = split_overrides(overrides or [])
+    raw = read_toml(path, "scenario")
+    data = apply_overrides({k: v for k, v in raw.items() if k not in CONTROLLERS}, common)
+    rise_fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
+    base = parse(data, str(path), rise_fmus)            # the scenario as `cosim run` reads it
+    rise_defaults = {n: info.start for n, info in interface(rise_fmus["controller"]).items()}
+    plans = {}
+    for name in names:
+        fmus = {"plant": rise_fmus["plant"], "controller": fmu_path(CONTROLLERS[name], fmu_dir)}
+        params = interface(fmus["controller"])
+        own = _own_section(raw, name, own_sets[name])
+        _check_own(str(path), name, own, fmus)
+        written = data.get("controller", {})
+        section = {k: v for k, v in written.items() if _has(k, params)} | baseline_gains(name, base.controller,
+                                                                                           rise_defaults) | own
+        scenario = parse({**data, "controller": section, "output": {}}, str(path), fmus)
+        plans[name] = Plan(fmus, scenario, scenario.controller, sorted(k for k in written if not _has(k, params)))
+    return plans
+
+
+def compare(path: str | Path, names: list[str] | tuple[str, ...] = DEFAULT, overrides: list[str] | None = None,
+            fmu_dir: Path | None = None, native: bool | None = None) -> Comparison:
+    plans = plan(path, list(names), overrides, fmu_dir)
+    runs, measured = {}, {}
+    for name, p in plans.items():
+        with Simulator(fmus=p.fmus, native=native) as sim:
+            runs[name] = sim.run(p.scenario)
+        measured[name] = metrics_.compute(runs[name])
+    first = next(iter(plans.values())).scenario
+    return Comparison(first.name, str(path), list(names), runs, measured,
+                      {n: p.parameters for n, p in plans.items()}, {n: p.skipped for n, p in plans.items()})
+
+
+# ------------------------------------------------------------------ reporting
+
+def table(c: Comparison) -> str:
+    """One table: per metric a row per controller, one column per channel, then each status."""
+    longest = max((metric_rows(m) for m in c.metrics.values() if m.channels), key=len, default=[])
+    rows = [["", "controller", *CHANNELS]]
+    for label, cell in longest:
+        for k, name in enumerate(c.names):
+            m = c.metrics[name]
+            cells = [cell(ch) for ch in m.channels] if m.channels else ["-"] * 4
+            rows.append([label if k == 0 else "", name, *cells])
+    lines = [f"scenario {c.scenario}: {', '.join(c.names)}", *aligned(rows)]
+    lines += [f"status {name}: {status_line(c.metrics[name])}" for name in c.names]
+    return "\n".join(lines)
+
+
+def to_dict(c: Comparison) -> dict[str, Any]:
+    return {"scenario": c.scenario, "source": c.source, "controllers": {
+        name: {"model": CONTROLLERS[name], "parameters": c.parameters[name],
+               "not_applicable": c.skipped[name], "metrics": c.metrics[name].to_dict()} for name in c.names}}
+
+
+def write(c: Comparison, out_dir: Path, plots: bool = True) -> list[str]:
+    """compare.json and, unless plots is False, the overlaid figures; the names written."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "compare.json").write_text(json.dumps(_json_safe(to_dict(c)), indent=2) + "\n", encoding="utf-8")
+    written = ["compare.json"]
+    if plots:
+        from .compare_plots import plot_comparison
+        written += plot_comparison(c, out_dir)
+    return written
+
