@@ -143,6 +143,9 @@ def test_paper_smc_chatters_thousands_of_times_more_than_rise(paper):
     tv = channel(paper, "smc", "input_variation_per_s") / channel(paper, "rise", "input_variation_per_s")
     assert tv.min() > 1000
     assert channel(paper, "smc", "time_above_limit")[0] > 15   # u_z above 152 N about half the time
+    run = paper.runs["smc"]
+    u_z = run.column("controller.u[1]")[run.time >= 20]
+    assert u_z.min() < -10 and u_z.max() > 152                 # README: between about -14 N and 155 N
     assert channel(paper, "rise", "time_above_limit")[0] == 0
 
 
@@ -155,6 +158,8 @@ def test_paper_smc_tracks_tighter_in_attitude_but_not_in_altitude(paper):
 def test_paper_pid_errors_and_its_initial_kick(paper):
     rms = channel(paper, "pid", "rms_error_after") / channel(paper, "rise", "rms_error_after")
     assert rms.min() > 1.8                           # README: 2.1-4.0x RISE's after 20 s
+    settle_2 = channel(paper, "pid", "settling_time_2pct")
+    assert settle_2[1] > 25 and settle_2[3] > 35                # roll and yaw: 28.7 s and 40.0 s
     assert channel(paper, "pid", "peak_input")[0] > 200 > 152 > channel(paper, "rise", "peak_input")[0]
     rough = channel(paper, "pid", "input_roughness_after") / channel(paper, "rise", "input_roughness_after")
     assert np.all(np.abs(rough - 1) < 0.1)           # both continuous: same noise-driven roughness
