@@ -7,7 +7,7 @@ import threading
 import numpy as np
 import pytest
 
-from fmu_support import LAST_SUCCESSFUL_TIME, Fmu, Instance, instantiate, initialize, vector
+from fmu_support import CONTROLLERS, LAST_SUCCESSFUL_TIME, Fmu, Instance, instantiate, initialize, vector
 
 H = 0.001
 # The paper's case: uncertain b and the Gaussian disturbance, so every bit of the state matters.
@@ -46,12 +46,13 @@ class Loop:
             inst.free()
 
 
-@pytest.fixture
-def loops(plant, controller):
+@pytest.fixture(params=CONTROLLERS)
+def loops(request, fmus, plant):
+    """Loops with each controller FMU in turn: every one of them owns its data and its state."""
     made: list[Loop] = []
 
     def make() -> Loop:
-        made.append(Loop(plant, controller, str(len(made))))
+        made.append(Loop(plant, fmus[request.param], str(len(made))))
         return made[-1]
 
     yield make

@@ -23,13 +23,14 @@ from cosim.scenario import load  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "scenarios" / "paper.toml"
 MODELS = ["QuadrotorPlant", "RiseController"]
+BASELINES = ["PidController", "SmcController"]
 
 
 @pytest.fixture(scope="session")
 def three_fmus(fmu_paths, tmp_path_factory) -> dict[str, Path]:
     folder = next(iter(fmu_paths.values())).parent
     out = tmp_path_factory.mktemp("closed")
-    return {**{m: folder / f"{m}.fmu" for m in MODELS},
+    return {**{m: folder / f"{m}.fmu" for m in MODELS + BASELINES},
             "ClosedLoop": build_paper_closed_loop(folder, PAPER, out / "ClosedLoop.fmu")}
 
 
@@ -40,7 +41,7 @@ def vdm_home() -> Path:
     return vdmcheck.setup()
 
 
-@pytest.mark.parametrize("model", MODELS + ["ClosedLoop"])
+@pytest.mark.parametrize("model", MODELS + BASELINES + ["ClosedLoop"])
 def test_vdmcheck_finds_no_error(vdm_home, three_fmus, model):
     ok, output = vdmcheck.check(three_fmus[model], vdm_home)
     assert "Checking modelDescription.xml" in output, output
