@@ -178,6 +178,12 @@ def test_rotor_loss_smc_leaves_the_model_rise_and_pid_hold():
     assert c.metrics["rise"].status == c.metrics["pid"].status == "OK"
     assert c.metrics["smc"].status == "Discard" and "Assumption 1" in c.metrics["smc"].message
     assert 20 < c.metrics["smc"].end_time < 25                            # after the failure at 20 s
+    run = c.runs["smc"]
+    before = run.time <= 20.0
+    assert np.abs(metrics_.errors(run)[before, 2]).max() > 20              # theta off by 26 deg already
+    command, _ = metrics_.rotor_thrusts(run)
+    all_off = np.all(command[(run.time > 10) & before] <= 0, axis=1).mean()
+    assert 0.4 < all_off < 0.6                                            # README: 48 % of the steps
     assert channel(c, "rise", "max_error_after")[2] < channel(c, "pid", "max_error_after")[2]   # theta
 
 
