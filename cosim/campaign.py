@@ -36,9 +36,9 @@ from tqdm import tqdm
 
 from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
 from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
-from .campaign_tasks import Task, columns, execute
+from .campaign_tasks import Task, columns, execute, run_scenario
 from .fmu import DEFAULT_FMU_DIR
-from .scenario import ScenarioError, apply_overrides, parse
+from .scenario import ScenarioError
 
 RowCallback = Callable[[dict[str, Any]], None]
 
@@ -81,19 +81,20 @@ class CampaignResult:
         return text
 
 
-def validate(campaign: Campaign, fmu_dir: Path | None = None) -> None:
+def validate(campaign: Campaign, fmu_dir: Path | None = None, controller: str = "rise") -> None:
     """Check every grid value, each distribution's ends and each [set] value against the scenario
     parser and the FMUs' own initialisation, before any run: a fault names the campaign file and key."""
+    from .compare import controller_fmus
     from .master import Simulator
     base_data = _base_data(campaign)
     first = campaign.runs[0].values if campaign.runs else {}
-    with Simulator(fmu_dir) as sim:
+    with Simulator(fmu_dir, fmus=controller_fmus(controller, fmu_dir)) as sim:
         for where, key, value in probe_values(campaign):
             values = dict(campaign.fixed) | first | {key: value}
             overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
             source = str(campaign.base)
             try:
-                sim.prepare(parse(apply_overrides(base_data, overrides), source, sim.fmus))
+                sim.prepare(run_scenario(base_data, overrides, source, controller, sim.fmus, fmu_dir))
             except ScenarioError as error:
                 said = str(error).removeprefix(f"{source}: ").removeprefix("--set ")
                 raise CampaignError(f"{campaign.source}: {where} \"{key}\" = {toml_value(value)}: {said}") from None
@@ -106,10 +107,11 @@ def _base_data(campaign: Campaign) -> dict[str, Any]:
         raise CampaignError(f"{campaign.source}: base: {campaign.base}: not valid TOML: {error}") from None
 
 
-def tasks(campaign: Campaign, fmu_dir: Path | None = None) -> list[Task]:
+def tasks(campaign: Campaign, fmu_dir: Path | None = None, controller: str = "rise") -> list[Task]:
     data = _base_data(campaign)
     where = str((fmu_dir or DEFAULT_FMU_DIR).resolve())
-    return [Task(r.index, r.run_id, r.values, r.overrides, data, str(campaign.base), where) for r in campaign.runs]
+    return [Task(r.index, r.run_id, r.values, r.overrides, data, str(campaign.base), where, controller)
+            for r in campaign.runs]
 
 
 CONNECT_TIMEOUT = 10.0   # s to reach a --scheduler
@@ -178,17 +180,19 @@ def start_output(campaign: Campaign, out_dir: Path, resume: bool, overwrite: boo
 def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int = 2, scheduler: str | None = None,
                  resume: bool = False, overwrite: bool = False, progress: bool = True, plots: bool = True,
                  fmu_dir: Path | None = None, retries: int = 2, on_row: RowCallback | None = None,
-                 check: bool = True, connect_timeout: float = CONNECT_TIMEOUT) -> CampaignResult:
+                 check: bool = True, connect_timeout: float = CONNECT_TIMEOUT,
+                 controller: str = "rise") -> CampaignResult:
     """Run every run not yet in out_dir/runs.csv; write runs.csv, runs.parquet, plots and summary.txt.
 
     The cluster is reached before any file is written: a scheduler that is not there (CampaignError)
     leaves the output as it was. on_row is called with each row as it is written (progress reporting,
-    tests); a KeyboardInterrupt there or from Ctrl-C stops the campaign and keeps what finished."""
+    tests); a KeyboardInterrupt there or from Ctrl-C stops the campaign and keeps what finished.
+    controller: the controller in the loop (cosim.compare.CONTROLLERS; `cosim compare --campaign`)."""
     out_dir = Path(out_dir) if out_dir else Path("results") / "campaigns" / campaign.name
     if check:
-        validate(campaign, fmu_dir)
+        validate(campaign, fmu_dir, controller)
     done = prepare_output(campaign, out_dir, resume, overwrite)
-    pending = [t for t in tasks(campaign, fmu_dir) if t.run_id not in done]
+    pending = [t for t in tasks(campaign, fmu_dir, controller) if t.run_id not in done]
     result = CampaignResult(campaign, pd.DataFrame(), out_dir, skipped=len(campaign.runs) - len(pending))
     with _cluster(workers, scheduler, connect_timeout, result) if pending else nullcontext() as client:
         writer = start_output(campaign, out_dir, resume, overwrite)

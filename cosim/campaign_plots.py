@@ -96,24 +96,46 @@ def heatmaps(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> list[Pat
     return written
 
 
-def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
+def draw_outcome_map(ax, campaign: Campaign, table: pd.DataFrame, title: str) -> None:
+    """The worst outcome per cell over the first two grid axes, the share that holds when cells hold several runs."""
     x, y = list(campaign.grid)[:2]
     codes = outcome_codes(table)
     worst = _cells(campaign, table, x, y, codes, "max")
     share = _cells(campaign, table, x, y, (codes == 0).astype(float), "mean")
     counts = _cells(campaign, table, x, y, codes, "count")
-    fig, ax = plt.subplots(figsize=(8, 7))
     ax.imshow(worst, origin="lower", aspect="auto", cmap=OUTCOME_COLOURS, vmin=-0.5, vmax=3.5)
     if np.nanmax(counts) > 1:
         text = np.vectorize(lambda s: "" if np.isnan(s) else f"{100 * s:.0f}%")(share)
         _annotate(ax, worst, text)
     _axes_ticks(ax, campaign, x, y)
+    held = int((codes == 0).sum())
+    ax.set_title(f"{title} ({held} of {len(table)} runs hold)", fontsize=10)
+
+
+def _outcome_legend(ax) -> None:
     handles = [plt.Rectangle((0, 0), 1, 1, color=OUTCOME_COLOURS(k)) for k in range(4)]
     ax.legend(handles, OUTCOMES, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
-    held = int((codes == 0).sum())
-    ax.set_title(f"{campaign.name}: worst outcome per cell ({held} of {len(table)} runs hold)", fontsize=10)
+
+
+def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(8, 7))
+    draw_outcome_map(ax, campaign, table, f"{campaign.name}: worst outcome per cell")
+    _outcome_legend(ax)
     fig.tight_layout()
     path = out_dir / "outcome_map.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def outcome_maps(campaign: Campaign, tables: dict[str, pd.DataFrame], path: Path) -> Path:
+    """One outcome map per table (e.g. per controller), side by side."""
+    fig, axes = plt.subplots(1, len(tables), figsize=(5.5 * len(tables) + 1.5, 5.5), squeeze=False)
+    for ax, (name, table) in zip(axes[0], tables.items()):
+        draw_outcome_map(ax, campaign, table, name)
+    _outcome_legend(axes[0, -1])
+    fig.suptitle(f"{campaign.name}: worst outcome per cell")
+    fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path

@@ -30,7 +30,8 @@ from . import metrics as metrics_
 from .fmu import FMUError
 from .master import Simulator
 from .metrics import CHANNELS, ChannelMetrics, compute
-from .scenario import ScenarioError, apply_overrides, parse
+from .compare import controller_fmus, scenario_with
+from .scenario import Scenario, ScenarioError, apply_overrides, parse
 
 # ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics
 # (rotor mode) as rotor1.* .. rotor4.*, NaN when the plant is not in rotor mode.
@@ -57,6 +58,7 @@ class Task:
     base_data: dict[str, Any]        # the base scenario's TOML tables (no file read on the worker)
     base_source: str                 # named in the scenario's error messages
     fmu_dir: str | None
+    controller: str = "rise"         # the controller in the loop (cosim.compare.CONTROLLERS)
 
 
 def columns(parameters: list[str]) -> list[str]:
@@ -64,18 +66,26 @@ def columns(parameters: list[str]) -> list[str]:
     return ["index", "run_id", *parameters, "status", "message", "end_time", *METRIC_COLUMNS, *VOLATILE_COLUMNS]
 
 
-def simulator(fmu_dir: str | None) -> Simulator:
+def simulator(fmu_dir: str | None, controller: str = "rise") -> Simulator:
     """This process's (and thread's) Simulator for these FMUs, built on first use."""
-    key = (fmu_dir or "", threading.get_ident())
+    key = (fmu_dir or "", controller, threading.get_ident())
     sim = _SIMULATORS.get(key)
     if sim is None:
-        sim = _SIMULATORS[key] = Simulator(Path(fmu_dir) if fmu_dir else None)
+        folder = Path(fmu_dir) if fmu_dir else None
+        sim = _SIMULATORS[key] = Simulator(folder, fmus=controller_fmus(controller, folder))
     return sim
 
 
-def forget_simulator(fmu_dir: str | None) -> None:
+def run_scenario(data: dict[str, Any], overrides: list[str], source: str, controller: str,
+                 fmus: dict[str, Path], fmu_dir: Path | None = None) -> Scenario:
+    """One run's checked scenario: the base tables with its overrides, `controller` in the loop."""
+    data = apply_overrides(data, overrides)
+    return parse(data, source, fmus) if controller == "rise" else scenario_with(controller, data, source, fmu_dir)
+
+
+def forget_simulator(fmu_dir: str | None, controller: str = "rise") -> None:
     """Drop a Simulator whose run raised, so the next run starts from fresh instances."""
-    sim = _SIMULATORS.pop((fmu_dir or "", threading.get_ident()), None)
+    sim = _SIMULATORS.pop((fmu_dir or "", controller, threading.get_ident()), None)
     if sim is not None:
         try:
             sim.close()
@@ -96,8 +106,9 @@ def execute(task: Task) -> dict[str, Any]:
                            **{k: cell(v) for k, v in task.values.items()}}
     metrics = dict.fromkeys(METRIC_COLUMNS, math.nan)
     try:
-        sim = simulator(task.fmu_dir)
-        scenario = parse(apply_overrides(task.base_data, list(task.overrides)), task.base_source, sim.fmus)
+        sim = simulator(task.fmu_dir, task.controller)
+        scenario = run_scenario(task.base_data, list(task.overrides), task.base_source, task.controller, sim.fmus,
+                                Path(task.fmu_dir) if task.fmu_dir else None)
         m = compute(sim.run(scenario))
         row.update(status=m.status, message=m.message, end_time=m.end_time)
         for ch in m.channels:
@@ -109,10 +120,10 @@ def execute(task: Task) -> dict[str, Any]:
                 value = getattr(rotor, name)
                 metrics[f"rotor{rotor.rotor}.{name}"] = math.nan if value is None else float(value)
     except RUN_OUTCOMES as error:   # the run's own outcome: a row
-        forget_simulator(task.fmu_dir)
+        forget_simulator(task.fmu_dir, task.controller)
         row.update(status="Error", message=str(error) or type(error).__name__, end_time=math.nan)
     except BaseException:           # the worker's fault: Dask retries the task, no row
-        forget_simulator(task.fmu_dir)
+        forget_simulator(task.fmu_dir, task.controller)
         raise
     row.update(metrics)
     row["wall_time"] = time.perf_counter() - start

@@ -54,13 +54,35 @@ def _campaign(args: argparse.Namespace) -> int:
 
 def _compare(args: argparse.Namespace) -> int:
     from .compare import compare, parse_controllers, table, write
+    names = parse_controllers(args.controllers)
+    if (args.scenario is None) == (args.campaign is None):
+        raise ScenarioError("compare: give a SCENARIO or --campaign FILE (one of them)")
+    if args.campaign:
+        return _compare_campaign(args, names)
     path = Path(args.scenario)
-    comparison = compare(path, parse_controllers(args.controllers), args.set)
+    comparison = compare(path, names, args.set)
     out = Path(args.out) if args.out else Path("results") / "compare" / path.stem
     written = write(comparison, out, plots=not args.no_plots)
     print(table(comparison))
     print(f"wrote {', '.join(written)} to {out}/")
     return EXIT_OK if comparison.ok else EXIT_FAILED
+
+
+def _compare_campaign(args: argparse.Namespace, names: list[str]) -> int:
+    from .campaign import CampaignError, summary
+    from .compare import compare_campaign
+    if args.workers < 1:
+        raise CampaignError(f"--workers {args.workers}: a local cluster needs at least 1 worker")
+    results = compare_campaign(args.campaign, names, args.set, Path(args.out) if args.out else None,
+                               plots=not args.no_plots, workers=args.workers, scheduler=args.scheduler,
+                               overwrite=True, progress=False)
+    for name, result in results.items():
+        print(f"== {name}")
+        print(summary(result.campaign, result.table))
+    out = next(iter(results.values())).out_dir.parent
+    print(f"wrote {', '.join(names)}/ (runs.csv, runs.parquet, summary.txt"
+          f"{'' if args.no_plots else ', plots'}){'' if args.no_plots else ' and outcome_maps.png'} to {out}/")
+    return EXIT_OK if all(r.ok for r in results.values()) else EXIT_FAILED
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -119,10 +141,16 @@ def build_parser() -> argparse.ArgumentParser:
                                          "own. Print one table, write compare.json, errors.png, inputs.png and "
                                          "inputs-detail.png. Exit 0 when every run ends OK, 1 when one ends in "
                                          "Discard or Error (everything is still written), 2 on bad input.")
-    compare.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
+    compare.add_argument("scenario", nargs="?", help="scenario file, e.g. scenarios/paper.toml")
+    compare.add_argument("--campaign", metavar="FILE",
+                         help="instead of a scenario: run this campaign once per controller (into <out>/<name>/) "
+                              "and draw their outcome maps side by side (outcome_maps.png)")
+    compare.add_argument("--workers", type=int, default=2, metavar="N", help="with --campaign: as for campaign")
+    compare.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="with --campaign: as for campaign")
     compare.add_argument("--controllers", default="rise,pid,smc", metavar="LIST",
                          help="comma-separated, from rise, pid, smc (default rise,pid,smc)")
-    compare.add_argument("--out", metavar="DIR", help="output folder (default results/compare/<scenario file name>)")
+    compare.add_argument("--out", metavar="DIR", help="output folder (default results/compare/<scenario file name>, "
+                                                      "or results/compare/campaigns/<campaign name>)")
     compare.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
                          help="as for run, plus rise.NAME, pid.NAME, smc.NAME for one controller (repeatable)")
     compare.add_argument("--no-plots", action="store_true", help="skip the figures")

@@ -121,28 +121,50 @@ class Plan:
     skipped: list[str]
 
 
+def controller_fmus(name: str, fmu_dir: Path | None = None) -> dict[str, Path]:
+    """The loop's FMUs with controller `name` (rise, pid, smc)."""
+    return {"plant": fmu_path(FMU_SECTIONS["plant"], fmu_dir), "controller": fmu_path(CONTROLLERS[name], fmu_dir)}
+
+
+def controller_plan(name: str, data: dict[str, Any], source: str, own: dict[str, Any] | None = None,
+                    fmu_dir: Path | None = None) -> Plan:
+    """The scenario tables data (RiseController's [controller], no [rise]/[pid]/[smc] tables) with
+    controller `name` in RiseController's place: the keys it has, the gain rule, then own."""
+    rise_fmus = controller_fmus("rise", fmu_dir)
+    base = parse(data, source, rise_fmus)               # the scenario as `cosim run` reads it
+    fmus = controller_fmus(name, fmu_dir)
+    own = own or {}
+    _check_own(source, name, own, fmus)
+    params = interface(fmus["controller"])
+    rise_defaults = {n: info.start for n, info in interface(rise_fmus["controller"]).items()}
+    written = data.get("controller", {})
+    section = {k: v for k, v in written.items() if _has(k, params)} | \
+        baseline_gains(name, base.controller, rise_defaults) | own
+    scenario = parse({**data, "controller": section, "output": {}}, source, fmus)
+    return Plan(fmus, scenario, scenario.controller, sorted(k for k in written if not _has(k, params)))
+
+
+def without_own_sections(raw: dict[str, Any]) -> dict[str, Any]:
+    """The tables `cosim run` reads: a scenario file without its [rise], [pid], [smc] tables."""
+    return {k: v for k, v in raw.items() if k not in CONTROLLERS}
+
+
 def plan(path: str | Path, names: list[str], overrides: list[str] | None = None,
          fmu_dir: Path | None = None) -> dict[str, Plan]:
     """Every run checked before any runs: bad input is one ScenarioError naming the file and key."""
     path = Path(path)
     common, own_sets = split_overrides(overrides or [])
     raw = read_toml(path, "scenario")
-    data = apply_overrides({k: v for k, v in raw.items() if k not in CONTROLLERS}, common)
-    rise_fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
-    base = parse(data, str(path), rise_fmus)            # the scenario as `cosim run` reads it
-    rise_defaults = {n: info.start for n, info in interface(rise_fmus["controller"]).items()}
-    plans = {}
-    for name in names:
-        fmus = {"plant": rise_fmus["plant"], "controller": fmu_path(CONTROLLERS[name], fmu_dir)}
-        params = interface(fmus["controller"])
-        own = _own_section(raw, name, own_sets[name])
-        _check_own(str(path), name, own, fmus)
-        written = data.get("controller", {})
-        section = {k: v for k, v in written.items() if _has(k, params)} | baseline_gains(name, base.controller,
-                                                                                           rise_defaults) | own
-        scenario = parse({**data, "controller": section, "output": {}}, str(path), fmus)
-        plans[name] = Plan(fmus, scenario, scenario.controller, sorted(k for k in written if not _has(k, params)))
-    return plans
+    data = apply_overrides(without_own_sections(raw), common)
+    return {name: controller_plan(name, data, str(path), _own_section(raw, name, own_sets[name]), fmu_dir)
+            for name in names}
+
+
+def scenario_with(name: str, data: dict[str, Any], source: str, fmu_dir: Path | None = None) -> Scenario:
+    """A scenario's tables (its [rise]/[pid]/[smc] tables included) run with controller `name`."""
+    if not isinstance(data.get(name, {}), dict):
+        raise ScenarioError(f"{source}: [{name}]: must be a table")
+    return controller_plan(name, without_own_sections(data), source, data.get(name), fmu_dir).scenario
 
 
 def compare(path: str | Path, names: list[str] | tuple[str, ...] = DEFAULT, overrides: list[str] | None = None,
@@ -156,6 +178,20 @@ def compare(path: str | Path, names: list[str] | tuple[str, ...] = DEFAULT, over
     first = next(iter(plans.values())).scenario
     return Comparison(first.name, str(path), list(names), runs, measured,
                       {n: p.parameters for n, p in plans.items()}, {n: p.skipped for n, p in plans.items()})
+
+
+def compare_campaign(path: str | Path, names: list[str] | tuple[str, ...], overrides: list[str] | None = None,
+                     out_dir: Path | None = None, plots: bool = True, **options: Any) -> dict[str, Any]:
+    """The campaign once per controller, into out_dir/<name>/, and their outcome maps side by side in
+    out_dir/outcome_maps.png; options go to cosim.campaign.run_campaign (workers, scheduler, ...)."""
+    from .campaign import load_campaign, run_campaign
+    campaign = load_campaign(path, overrides)
+    out_dir = Path(out_dir) if out_dir else Path("results") / "compare" / "campaigns" / campaign.name
+    results = {n: run_campaign(campaign, out_dir / n, controller=n, plots=plots, **options) for n in names}
+    if plots and len(campaign.grid) >= 2 and all(len(r.table) for r in results.values()):
+        from .campaign_plots import outcome_maps
+        outcome_maps(campaign, {n: r.table for n, r in results.items()}, out_dir / "outcome_maps.png")
+    return results
 
 
 # ------------------------------------------------------------------ reporting

@@ -9,6 +9,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from cosim import metrics as metrics_
@@ -201,3 +202,55 @@ def test_boundary_layer_trades_chattering_for_an_offset():
     assert 10 < rough.min() and rough.max() < 200    # README: 30-130x RISE's (4,800-60,000x without)
     assert channel(c, "smc", "rms_error_after")[0] > 5 * channel(c, "rise", "rms_error_after")[0]
     assert not math.isnan(rough.sum())
+
+
+# ------------------------------------------------------------------ --campaign
+
+CAMPAIGN = f"""
+name = "b-grid"
+base = "{SCENARIOS / 'paper.toml'}"
+[set]
+"simulation.stop_time" = 3.0
+"metrics.after" = 1.5
+[grid]
+"plant.b[2]" = [0.3, 1.0]
+"plant.b[3]" = [0.3, 1.0]
+"""
+
+
+def test_campaign_per_controller_rows_equal_compare_runs(tmp_path):
+    path = tmp_path / "b-grid.toml"
+    path.write_text(CAMPAIGN)
+    out = tmp_path / "out"
+    assert main(["compare", "--campaign", str(path), "--controllers", "rise,smc", "--out", str(out),
+                 "--workers", "1"]) == 0
+    assert (out / "outcome_maps.png").stat().st_size > 10_000
+    for name in ("rise", "smc"):
+        runs = pd.read_csv(out / name / "runs.csv")
+        assert len(runs) == 4 and set(runs["status"]) == {"OK"}
+        row = runs[(runs["plant.b[2]"] == 0.3) & (runs["plant.b[3]"] == 1.0)].iloc[0]
+        alone = compare(SCENARIOS / "paper.toml", [name], ["simulation.stop_time=3", "metrics.after=1.5",
+                                                            "plant.b[2]=0.3", "plant.b[3]=1.0"])
+        for ch in alone.metrics[name].channels:
+            assert row[f"{ch.channel}.rms_error_after"] == pytest.approx(ch.rms_error_after, rel=1e-15)
+            assert row[f"{ch.channel}.input_roughness_after"] == pytest.approx(ch.input_roughness_after, rel=1e-15)
+
+
+def test_scenario_and_campaign_are_exclusive(capsys, tmp_path):
+    assert main(["compare", str(SCENARIOS / "paper.toml"), "--campaign", "x.toml"]) == 2
+    assert "give a SCENARIO or --campaign FILE" in capsys.readouterr().err
+    assert main(["compare"]) == 2
+
+
+@pytest.mark.parametrize("b3, outcomes", [
+    (0.1, {"rise": "Discard", "pid": "not settled", "smc": "holds"}),
+    (0.2, {"rise": "not settled", "pid": "holds", "smc": "holds"}),
+])
+def test_robustness_b_lower_edge(b3, outcomes):
+    """The README's outcome maps at b2 = 0.5 (robustness-b.toml: b1 = 0.8, b4 = 0.6, the paper's noise)."""
+    c = compare(SCENARIOS / "paper.toml", overrides=["plant.b[2]=0.5", f"plant.b[3]={b3}"])
+    for name, want in outcomes.items():
+        m = c.metrics[name]
+        settled = all(ch.settling_time_band is not None for ch in m.channels)
+        got = m.status if m.status != "OK" else "holds" if settled else "not settled"
+        assert got == want, (name, m.status, m.message)
