@@ -206,15 +206,10 @@ def test_boundary_layer_trades_chattering_for_an_offset():
 
 # ------------------------------------------------------------------ --campaign
 
-CAMPAIGN = f"""
-name = "b-grid"
+CAMPAIGN = f"""name = "b-grid"
 base = "{SCENARIOS / 'paper.toml'}"
-[set]
-"simulation.stop_time" = 3.0
-"metrics.after" = 1.5
-[grid]
-"plant.b[2]" = [0.3, 1.0]
-"plant.b[3]" = [0.3, 1.0]
+set = {{ "simulation.stop_time" = 3.0, "metrics.after" = 1.5 }}
+grid = {{ "plant.b[2]" = [0.3, 1.0], "plant.b[3]" = [0.3, 1.0] }}
 """
 
 
