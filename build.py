@@ -31,7 +31,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
-MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller"}
+MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller",
+          "PidController": "pid",
+          "SmcController": "smc"}
 GUID_PLACEHOLDER = "@GUID@"
 GUID_NAMESPACE = uuid.UUID("6f1c2b9e-3d7a-4e55-9a61-7b0c1d2e3f40")
 C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
@@ -409,7 +411,7 @@ table{{border-collapse:collapse}}</style></head>
 <body><h1>{iface.model}</h1><p>{desc}</p>
 <p>FMI 2.0 Co-Simulation, GUID {iface.guid}. The paper is Ton and MacKunis, "Robust Attitude Tracking
 Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012. A default marked "the paper's
-value" is its Section V value. The others are not: some the paper gives but the FMU leaves neutral
+value" is its Section V value; a baseline controller's gains default to the rule its description names. The others are not: some the paper gives but the FMU leaves neutral
 (b = 1 and no disturbance, so that the FMU alone is the nominal model), which the project's
 scenarios/paper.toml sets to the paper's values; some the paper does not give (the disturbance's
 sample time T_d, the seed), which scenarios/paper.toml chooses; the rest are readings of the paper or

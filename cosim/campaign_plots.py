@@ -173,24 +173,49 @@ def _cell_notes(campaign: Campaign, table: pd.DataFrame, x: str, y: str, codes: 
     return notes
 
 
-def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
+def draw_outcome_map(ax, campaign: Campaign, table: pd.DataFrame, title: str) -> list[int]:
+    """The worst verdict per cell over the first two grid axes; returns the verdict codes shown."""
     x, y = list(campaign.grid)[:2]
     codes = outcome_codes(table)
     worst = _cells(campaign, table, x, y, codes, "max")
-    fig, ax = plt.subplots(figsize=(10, 8))
     ax.imshow(worst, origin="lower", aspect="auto", cmap=ListedColormap(VERDICT_COLOURS), vmin=-0.5, vmax=3.5)
     _annotate(ax, _cell_notes(campaign, table, x, y, codes), dark=worst >= 2)
     _axes_ticks(ax, campaign, x, y)
-    present = sorted(int(k) for k in np.unique(worst[np.isfinite(worst)]))
-    handles = [plt.Rectangle((0, 0), 1, 1, color=VERDICT_COLOURS[k]) for k in present]
-    labels = [f"{VERDICTS[k]} ({int((codes == k).sum())} runs)" for k in present]
-    ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=TICK_FONT + 1)
     held = int((codes == 0).sum())
-    ax.set_title(f"{campaign.name}: worst verdict per cell ({held} of {len(table)} runs hold)\n"
-                 f"holds: {holds_definition(table)}; "
-                 f"a cell names the channels not settled", fontsize=10, wrap=True)
+    ax.set_title(f"{title} ({held} of {len(table)} runs hold)", fontsize=10, wrap=True)
+    return sorted(int(k) for k in np.unique(worst[np.isfinite(worst)]))
+
+
+def _outcome_legend(ax, present: list[int], counts: dict[int, int] | None = None) -> None:
+    handles = [plt.Rectangle((0, 0), 1, 1, color=VERDICT_COLOURS[k]) for k in present]
+    labels = [VERDICTS[k] + (f" ({counts[k]} runs)" if counts is not None else "") for k in present]
+    ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=TICK_FONT + 1)
+
+
+def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(10, 8))
+    present = draw_outcome_map(ax, campaign, table, f"{campaign.name}: worst verdict per cell")
+    codes = outcome_codes(table)
+    _outcome_legend(ax, present, {k: int((codes == k).sum()) for k in present})
+    fig.text(0.01, 0.005, f"holds: {holds_definition(table)}; a cell names the channels not settled",
+             fontsize=9, wrap=True)
     fig.tight_layout()
     path = out_dir / "outcome_map.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def outcome_maps(campaign: Campaign, tables: dict[str, pd.DataFrame], path: Path) -> Path:
+    """One outcome map per table (e.g. per controller), side by side."""
+    fig, axes = plt.subplots(1, len(tables), figsize=(5.5 * len(tables) + 1.5, 5.5), squeeze=False)
+    present: set[int] = set()
+    for ax, (name, table) in zip(axes[0], tables.items()):
+        present |= set(draw_outcome_map(ax, campaign, table, name))
+    _outcome_legend(axes[0, -1], sorted(present))
+    fig.suptitle(f"{campaign.name}: worst verdict per cell; holds: {holds_definition(next(iter(tables.values())))}",
+                 fontsize=10, wrap=True)
+    fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
