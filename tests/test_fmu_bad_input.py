@@ -189,7 +189,7 @@ def test_plant_rejects_non_physical_parameters(plant, new, name, bad, unit):
 
 @pytest.mark.parametrize("name, bad, unit", CONTROLLER_BAD)
 def test_controller_rejects_non_physical_parameters(controller, new, name, bad, unit):
-    _rejected_then_corrected(new(controller, init=False), name, bad, unit, "must be > 0")
+    _rejected_then_corrected(new(controller, init=False), name, bad, unit, "must be >")
 
 
 def test_every_fault_gets_its_own_sentence(plant, new):
@@ -315,10 +315,11 @@ def test_controller_refuses_a_singular_measurement(controller, new):
     assert all(math.isfinite(u) for u in inst.slave.getReal([controller.vr(n) for n in vector("u")]))
 
 
-def test_a_failed_set_keeps_the_outputs_consistent_with_what_was_written(plant, new):
+def test_a_failed_set_writes_nothing_and_keeps_the_outputs(plant, new):
     inst = new(plant)
     xddot_z = plant.vr("xddot[1]")
     before = inst.reals([xddot_z])[0]      # values are cached now
+    u_before = inst.get1("u[1]")
     assert inst.status_of(inst.slave.setReal, [plant.vr("u[1]"), 9999], [200.0, 0.0]) == ERROR
-    assert inst.get1("u[1]") == 200.0       # FMI leaves the first element written
-    assert inst.reals([xddot_z])[0] > before + 10
+    assert inst.get1("u[1]") == u_before    # every element is checked before any is written
+    assert inst.reals([xddot_z])[0] == before

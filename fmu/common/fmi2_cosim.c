@@ -118,11 +118,19 @@ typedef struct {
     fmi2CallbackFunctions callbacks;
     Logger log;
     Snapshot s;
+    // The FMU states this instance made and the importer has not freed. A
+    // pointer handed back is one of them only if it is in this list, found by
+    // comparing pointers: any other pointer is refused without being read.
+    Snapshot **states;
+    size_t nStates, capacity;
+    // Rows (variableAt) of the Real outputs and locals: each evaluation must leave them finite.
+    size_t results[N_VARIABLES];
+    size_t nResults;
 } Instance;
 
 // The serialised FMU state: this header, then the Snapshot's bytes.
 #define STATE_MAGIC   "QRISEFMU"
-#define STATE_VERSION 2u
+#define STATE_VERSION 3u
 typedef struct {
     char magic[8];
     uint32_t version;
@@ -131,14 +139,6 @@ typedef struct {
     char layout[40];            // MODEL_LAYOUT: the sources this binary was built from
     uint64_t snapshotSize;
 } StateHeader;
-
-// An fmi2FMUstate in memory: tagged, so that a state of another FMU (or any
-// other pointer) handed to fmi2SetFMUstate is refused, not read past its end.
-typedef struct {
-    char magic[8];
-    char guid[48];
-    Snapshot s;
-} FmuState;
 
 // Entry-point prologue: a NULL instance cannot even log; a call in a state
 // the function does not allow is an error that names both.
@@ -164,20 +164,57 @@ static int isNull(Instance *inst, const char *function, const void *p, const cha
 
 static void invalidateValues(Instance *inst) { inst->s.valuesValid = 0; }
 
-static fmi2Status updateValues(Instance *inst) {
+static double realAt(const ModelVariables *var, const VariableInfo *info) {
+    return *(const double *)((const char *)var + info->offset);
+}
+
+// Inputs and parameters are finite and in range, yet the equations can still
+// overflow (an input of 1e308 times a gain): such a result is an error, never served.
+static int finiteResults(Instance *inst, const char *function) {
+    size_t k;
+    for (k = 0; k < inst->nResults; k++) {
+        const VariableInfo *info = variableAt(inst->results[k]);
+        const double value = realAt(&inst->s.data.var, info);
+        if (!isfinite(value)) {
+            logError(&inst->log, "%s: Variable %s = %g is not finite: the inputs and parameters are finite, "
+                     "but %s's equations overflow with them.", function, info->name, value, MODEL_IDENTIFIER);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static fmi2Status updateValues(Instance *inst, const char *function) {
     fmi2Status status;
     if (inst->s.valuesValid) return fmi2OK;
     // In initialization mode the state follows the parameters as they are set.
     if (inst->s.machineState == InitializationMode) modelInitialize(&inst->s.data);
     status = modelCalculateValues(&inst->s.data, &inst->log);
+    if (status == fmi2OK && !finiteResults(inst, function)) status = fmi2Error;
     if (status == fmi2OK) inst->s.valuesValid = 1;
     return status;
+}
+
+int checkPeriod(const Logger *log, const char *name, double value) {
+    if (value >= MIN_PERIOD) return 1;
+    logError(log, "Parameter %s = %g s is not allowed: it must be >= %g s.", name, value, MIN_PERIOD);
+    return 0;
 }
 
 static void resetInstance(Instance *inst) {
     memset(&inst->s, 0, sizeof inst->s);
     setStartValues(&inst->s.data.var);
     inst->s.machineState = Instantiated;
+}
+
+static void listResults(Instance *inst) {
+    size_t k;
+    inst->nResults = 0;
+    for (k = 0; k < N_VARIABLES; k++) {
+        const VariableInfo *info = variableAt(k);
+        if (info->type == TYPE_REAL && (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL))
+            inst->results[inst->nResults++] = k;
+    }
 }
 
 // ---------------------------------------------------------------- common functions
@@ -189,12 +226,14 @@ const char *fmi2GetVersion(void) { return fmi2Version; }
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[]) {
     size_t i;
     int k;
+    unsigned mask;
     ENTER("fmi2SetDebugLogging", ANY_STATE);
     LOG_CALL(inst, "fmi2SetDebugLogging(loggingOn=%d, nCategories=%lu)", (int)loggingOn, (unsigned long)nCategories);
     if (nCategories == 0) {
         inst->log.categories = loggingOn ? (LOG_ERROR | LOG_DISCARD | LOG_WARNING | LOG_CALLS) : 0u;
         return fmi2OK;
     }
+    mask = inst->log.categories;   // applied only if every name is known
     if (isNull(inst, "fmi2SetDebugLogging", categories, "categories")) return fmi2Error;
     for (i = 0; i < nCategories; i++) {
         for (k = 0; k < N_CATEGORIES; k++) {
@@ -206,9 +245,10 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
                      categories[i] ? categories[i] : "(NULL)");
             return fmi2Error;
         }
-        if (loggingOn) inst->log.categories |= 1u << k;
-        else inst->log.categories &= ~(1u << k);
+        if (loggingOn) mask |= 1u << k;
+        else mask &= ~(1u << k);
     }
+    inst->log.categories = mask;
     return fmi2OK;
 }
 
@@ -229,7 +269,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     log.callback = functions->logger;
     log.environment = functions->componentEnvironment;
     log.instanceName = instanceName ? instanceName : "(NULL)";
-    log.categories = LOG_ERROR | LOG_DISCARD | LOG_WARNING | (loggingOn ? LOG_CALLS : 0u);
+    // loggingOn or not, the statuses an importer must see; the per-call trace
+    // (logCalls) only when asked for by fmi2SetDebugLogging: importers that
+    // always pass loggingOn = fmi2True would otherwise format millions of lines.
+    log.categories = LOG_ERROR | LOG_DISCARD | LOG_WARNING;
     if (!instanceName || !instanceName[0]) {
         logError(&log, "fmi2Instantiate: Argument instanceName must be a non-empty string.");
         return NULL;
@@ -259,6 +302,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->log = log;
     inst->log.instanceName = inst->name;
     resetInstance(inst);
+    listResults(inst);
     LOG_CALL(inst, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
                instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
     return inst;
@@ -266,8 +310,12 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 
 void fmi2FreeInstance(fmi2Component c) {
     Instance *inst = (Instance *)c;
+    size_t i;
     if (!inst) return;
     LOG_CALL(inst, "fmi2FreeInstance()");
+    // FMI 2.0: all memory of the instance, the FMU states the importer kept too.
+    for (i = 0; i < inst->nStates; i++) inst->callbacks.freeMemory(inst->states[i]);
+    if (inst->states) inst->callbacks.freeMemory(inst->states);
     inst->callbacks.freeMemory(inst);
 }
 
@@ -364,6 +412,13 @@ static int writable(Instance *inst, const char *function, const VariableInfo *in
     return 1;
 }
 
+// The row of vr, which the caller has checked; notes that an input was set.
+static const VariableInfo *written(Instance *inst, fmi2ValueReference vr) {
+    const VariableInfo *info = findVariable(vr);
+    if (info->causality == CAUSALITY_INPUT) inst->s.data.inputsSet = 1;
+    return info;
+}
+
 static int inRange(Instance *inst, const char *function, const VariableInfo *info, double value) {
     if (!isfinite(value)) {
         logError(&inst->log, "%s: Variable %s cannot be set to %g: inputs and parameters must be finite.",
@@ -388,7 +443,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     fmi2Status status;
     ENTER("fmi2GetReal", MASK_GET);
     CHECK_ARRAYS("fmi2GetReal");
-    status = updateValues(inst);
+    status = updateValues(inst, "fmi2GetReal");
     if (status > fmi2Warning) return status;
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2GetReal", vr[i], TYPE_REAL);
@@ -441,13 +496,16 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     size_t i;
     ENTER("fmi2SetReal", MASK_SET);
     CHECK_ARRAYS("fmi2SetReal");
-    // Before the loop: a fault at element i leaves elements 0..i-1 written.
-    if (nvr > 0) invalidateValues(inst);
+    // Every element checked before any is written: a refused call changes nothing.
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetReal", vr[i], TYPE_REAL);
         LOG_CALL(inst, "fmi2SetReal(vr=%u, value=%.17g)", (unsigned)vr[i], value[i]);
         if (!info || !writable(inst, "fmi2SetReal", info) || !inRange(inst, "fmi2SetReal", info, value[i]))
             return fmi2Error;
+    }
+    if (nvr > 0) invalidateValues(inst);
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = written(inst, vr[i]);
         *(double *)address(inst, info) = value[i];
     }
     return fmi2OK;
@@ -457,13 +515,16 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     size_t i;
     ENTER("fmi2SetInteger", MASK_SET);
     CHECK_ARRAYS("fmi2SetInteger");
-    // Before the loop: a fault at element i leaves elements 0..i-1 written.
-    if (nvr > 0) invalidateValues(inst);
+    // Every element checked before any is written: a refused call changes nothing.
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetInteger", vr[i], TYPE_INTEGER);
         LOG_CALL(inst, "fmi2SetInteger(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
         if (!info || !writable(inst, "fmi2SetInteger", info) || !inRange(inst, "fmi2SetInteger", info, value[i]))
             return fmi2Error;
+    }
+    if (nvr > 0) invalidateValues(inst);
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = written(inst, vr[i]);
         *(fmi2Integer *)address(inst, info) = value[i];
     }
     return fmi2OK;
@@ -473,12 +534,15 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     size_t i;
     ENTER("fmi2SetBoolean", MASK_SET);
     CHECK_ARRAYS("fmi2SetBoolean");
-    // Before the loop: a fault at element i leaves elements 0..i-1 written.
-    if (nvr > 0) invalidateValues(inst);
+    // Every element checked before any is written: a refused call changes nothing.
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2SetBoolean", vr[i], TYPE_BOOLEAN);
         LOG_CALL(inst, "fmi2SetBoolean(vr=%u, value=%d)", (unsigned)vr[i], (int)value[i]);
         if (!info || !writable(inst, "fmi2SetBoolean", info)) return fmi2Error;
+    }
+    if (nvr > 0) invalidateValues(inst);
+    for (i = 0; i < nvr; i++) {
+        const VariableInfo *info = written(inst, vr[i]);
         *(fmi2Boolean *)address(inst, info) = value[i] ? fmi2True : fmi2False;
     }
     return fmi2OK;
@@ -498,66 +562,93 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 // ---------------------------------------------------------------- FMU state
 
-static void tagState(FmuState *state) {
-    memset(state->magic, 0, sizeof state->magic + sizeof state->guid);
-    memcpy(state->magic, STATE_MAGIC, sizeof state->magic);
-    strncpy(state->guid, MODEL_GUID, sizeof state->guid - 1);
+// The registry slot of FMUstate, or -1: pointers are compared, none is read.
+static long registered(const Instance *inst, fmi2FMUstate FMUstate) {
+    size_t i;
+    for (i = 0; i < inst->nStates; i++) {
+        if ((void *)inst->states[i] == FMUstate) return (long)i;
+    }
+    return -1;
 }
 
-// A state this FMU's fmi2GetFMUstate or fmi2DeSerializeFMUstate made, or NULL with a sentence.
-static FmuState *ownState(Instance *inst, const char *function, fmi2FMUstate FMUstate) {
-    FmuState *state = (FmuState *)FMUstate;
-    FmuState expected;
+// A state this instance's fmi2GetFMUstate or fmi2DeSerializeFMUstate made and
+// that is not freed yet, or NULL with a sentence.
+static Snapshot *ownState(Instance *inst, const char *function, fmi2FMUstate FMUstate) {
+    long slot;
     if (isNull(inst, function, FMUstate, "FMUstate")) return NULL;
-    tagState(&expected);
-    if (memcmp(state->magic, expected.magic, sizeof expected.magic + sizeof expected.guid) != 0) {
-        logError(&inst->log, "%s: The FMUstate was not made by %s (GUID \"%s\").", function, MODEL_IDENTIFIER, MODEL_GUID);
+    slot = registered(inst, FMUstate);
+    if (slot < 0) {
+        logError(&inst->log, "%s: The FMUstate was not made by %s instance \"%s\" (its fmi2GetFMUstate or "
+                 "fmi2DeSerializeFMUstate), or it was freed already.", function, MODEL_IDENTIFIER, inst->name);
         return NULL;
     }
-    return state;
+    return inst->states[slot];
 }
 
-// *FMUstate if the caller passes one back to reuse, else a new tagged state.
-static FmuState *stateToFill(Instance *inst, const char *function, fmi2FMUstate *FMUstate) {
-    FmuState *state;
+// Room for one more registered state; 0 with a sentence if out of memory.
+static int reserveSlot(Instance *inst, const char *function) {
+    Snapshot **grown;
+    size_t capacity;
+    if (inst->nStates < inst->capacity) return 1;
+    capacity = inst->capacity ? 2 * inst->capacity : 8;
+    grown = (Snapshot **)inst->callbacks.allocateMemory(capacity, sizeof *grown);
+    if (!grown) {
+        logError(&inst->log, "%s: Out of memory.", function);
+        return 0;
+    }
+    if (inst->nStates) memcpy(grown, inst->states, inst->nStates * sizeof *grown);
+    if (inst->states) inst->callbacks.freeMemory(inst->states);
+    inst->states = grown;
+    inst->capacity = capacity;
+    return 1;
+}
+
+// *FMUstate if the caller passes one back to reuse, else a new registered state.
+static Snapshot *stateToFill(Instance *inst, const char *function, fmi2FMUstate *FMUstate) {
+    Snapshot *state;
     if (*FMUstate) return ownState(inst, function, *FMUstate);
-    state = (FmuState *)inst->callbacks.allocateMemory(1, sizeof(FmuState));
+    if (!reserveSlot(inst, function)) return NULL;
+    state = (Snapshot *)inst->callbacks.allocateMemory(1, sizeof(Snapshot));
     if (!state) {
         logError(&inst->log, "%s: Out of memory.", function);
         return NULL;
     }
-    tagState(state);
+    inst->states[inst->nStates++] = state;
     *FMUstate = state;
     return state;
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
-    FmuState *state;
+    Snapshot *state;
     ENTER("fmi2GetFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2GetFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2GetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     state = stateToFill(inst, "fmi2GetFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    state->s = inst->s;
+    *state = inst->s;
     return fmi2OK;
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
-    const FmuState *state;
+    const Snapshot *state;
     ENTER("fmi2SetFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2SetFMUstate(FMUstate=%p)", FMUstate);
     state = ownState(inst, "fmi2SetFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    inst->s = state->s;
+    inst->s = *state;
     return fmi2OK;
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
+    long slot;
     ENTER("fmi2FreeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2FreeFMUstate(FMUstate=%p)", (void *)FMUstate);
     if (isNull(inst, "fmi2FreeFMUstate", FMUstate, "FMUstate")) return fmi2Error;
-    if (*FMUstate && !ownState(inst, "fmi2FreeFMUstate", *FMUstate)) return fmi2Error;
-    if (*FMUstate) inst->callbacks.freeMemory(*FMUstate);
+    if (!*FMUstate) return fmi2OK;
+    if (!ownState(inst, "fmi2FreeFMUstate", *FMUstate)) return fmi2Error;
+    slot = registered(inst, *FMUstate);
+    inst->callbacks.freeMemory(*FMUstate);
+    inst->states[slot] = inst->states[--inst->nStates];
     *FMUstate = NULL;
     return fmi2OK;
 }
@@ -583,7 +674,7 @@ static void fillHeader(StateHeader *header) {
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
     StateHeader header;
-    const FmuState *state;
+    const Snapshot *state;
     ENTER("fmi2SerializeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2SerializeFMUstate(FMUstate=%p, size=%lu)", FMUstate, (unsigned long)size);
     state = ownState(inst, "fmi2SerializeFMUstate", FMUstate);
@@ -595,7 +686,7 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byt
     }
     fillHeader(&header);
     memcpy(serializedState, &header, sizeof header);
-    memcpy(serializedState + sizeof header, &state->s, sizeof(Snapshot));
+    memcpy(serializedState + sizeof header, state, sizeof(Snapshot));
     return fmi2OK;
 }
 
@@ -655,6 +746,7 @@ static int validFlags(Instance *inst, const Snapshot *s) {
         return 0;
     }
     if ((s->terminated != 0 && s->terminated != 1) || (s->valuesValid != 0 && s->valuesValid != 1) ||
+        (s->data.inputsSet != 0 && s->data.inputsSet != 1) ||
         !isfinite(s->data.time) || !isfinite(s->lastSuccessfulTime)) {
         logError(&inst->log, "%s: The serialized state is corrupt: its status flags or times are not valid.", fn);
         return 0;
@@ -662,20 +754,37 @@ static int validFlags(Instance *inst, const Snapshot *s) {
     return 1;
 }
 
-// Every Real parameter and input finite and in its range, as fmi2SetReal would have required.
-static int validVariables(Instance *inst, Snapshot *s) {
+// One variable of an image as a running instance can hold it: a Boolean 0 or
+// 1; a parameter, an input or an Integer finite and in its range, as
+// fmi2Set* requires; a Real output or local finite when the image says the
+// values are current (fmi2GetReal serves them as they are), else unread.
+static int validValue(const Snapshot *s, const VariableInfo *info, double *value) {
+    const char *at = (const char *)&s->data.var + info->offset;
+    if (info->type == TYPE_BOOLEAN) {
+        *value = (double)*(const fmi2Boolean *)at;
+        return *value == 0 || *value == 1;
+    }
+    *value = info->type == TYPE_REAL ? *(const double *)at : (double)*(const fmi2Integer *)at;
+    if (info->type == TYPE_REAL && (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL))
+        return !s->valuesValid || isfinite(*value);
+    return isfinite(*value) && *value >= info->min && *value <= info->max;
+}
+
+static int validVariables(Instance *inst, const Snapshot *s) {
+    const char *corrupt = "fmi2DeSerializeFMUstate: The serialized state is corrupt:";
     size_t k;
     for (k = 0; k < N_VARIABLES; k++) {
         const VariableInfo *info = variableAt(k);
         double value;
-        if (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL) continue;
-        value = info->type == TYPE_REAL ? *(const double *)((const char *)&s->data.var + info->offset)
-                                        : (double)*(const fmi2Integer *)((const char *)&s->data.var + info->offset);
-        if (!isfinite(value) || value < info->min || value > info->max) {
-            logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt: %s = %g is not finite "
-                     "or outside [%g, %g].", info->name, value, info->min, info->max);
-            return 0;
-        }
+        if (validValue(s, info, &value)) continue;
+        if (info->type == TYPE_BOOLEAN)
+            logError(&inst->log, "%s %s = %g is not a Boolean (0 or 1).", corrupt, info->name, value);
+        else if (info->causality == CAUSALITY_OUTPUT || info->causality == CAUSALITY_LOCAL)
+            logError(&inst->log, "%s %s = %g is not finite.", corrupt, info->name, value);
+        else
+            logError(&inst->log, "%s %s = %g is not finite or outside [%g, %g].", corrupt, info->name, value,
+                     info->min, info->max);
+        return 0;
     }
     return 1;
 }
@@ -693,8 +802,7 @@ static int validSnapshot(Instance *inst, Snapshot *s) {
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size, fmi2FMUstate *FMUstate) {
-    Snapshot snapshot;
-    FmuState *state;
+    Snapshot snapshot, *state;
     ENTER("fmi2DeSerializeFMUstate", ANY_STATE);
     LOG_CALL(inst, "fmi2DeSerializeFMUstate(size=%lu)", (unsigned long)size);
     if (isNull(inst, "fmi2DeSerializeFMUstate", serializedState, "serializedState") ||
@@ -704,7 +812,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
     if (!validSnapshot(inst, &snapshot)) return fmi2Error;
     state = stateToFill(inst, "fmi2DeSerializeFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    state->s = snapshot;
+    *state = snapshot;
     return fmi2OK;
 }
 
@@ -748,17 +856,26 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 // short at a model event so that no RK4 step integrates across a jump.
 #define MAX_INTERNAL_STEPS 1e8   // per doStep: past this a step is an error, not an endless loop
 
+// Every internal step the doStep would take, grid points and model events
+// alike, counted before the first one: a step that would run for hours is
+// refused at once.
+static int withinCap(Instance *inst, double t0, double H) {
+    const ModelData *md = &inst->s.data;
+    const double h = modelInternalStep(md);
+    const double grid = ceil(H / h), events = modelEventCount(md, t0, t0 + H);
+    if (grid + events <= MAX_INTERNAL_STEPS) return 1;
+    logError(&inst->log, "fmi2DoStep: communicationStepSize = %g s would take %g internal steps (%g of h_int = %g s "
+             "and %g at the model's events, such as disturbance samples); at most %g are allowed.",
+             H, grid + events, grid, h, events, MAX_INTERNAL_STEPS);
+    return 0;
+}
+
 static fmi2Status integrate(Instance *inst, double t0, double H) {
     ModelData *md = &inst->s.data;
     const double h = modelInternalStep(md);
     const double tEnd = t0 + H;
     const double slack = 1e-9 * h;    // closer than this to a grid point is on it
     long k = 0;
-    if (!(H / h <= MAX_INTERNAL_STEPS)) {
-        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g s would take %g internal steps of h_int = %g s; "
-                 "at most %g are allowed.", H, H / h, h, MAX_INTERNAL_STEPS);
-        return fmi2Error;
-    }
     while (md->time < tEnd) {
         double target = t0 + (double)(k + 1) * h;
         double event = modelNextEventTime(md);
@@ -778,27 +895,73 @@ static fmi2Status integrate(Instance *inst, double t0, double H) {
     return fmi2OK;
 }
 
+static double spacing(double t) { return nextafter(fabs(t), INFINITY) - fabs(t); }
+
+// A communication point this close to the FMU's time is that time: the
+// rounding of an importer's t0 + k H against the FMU's accumulated
+// t + H (a few units in the last place of t), or a billionth of the internal
+// step, whichever is larger. Absolute, so that at t = 1e6 s it is 2e-9 s, not
+// the 1e-3 s a relative tolerance would skip.
+static double pointTolerance(const ModelData *md, double t) {
+    return fmax(16.0 * spacing(t), 1e-9 * modelInternalStep(md));
+}
+
+// The step's arguments: a sentence and 0 unless it starts at the FMU's time
+// (within pointTolerance) and ends after it.
+static int validStep(Instance *inst, double tc, double H) {
+    const double now = inst->s.data.time;
+    if (!isfinite(H) || H < 0) {
+        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g must be finite and >= 0.", H);
+        return 0;
+    }
+    if (!(fabs(tc - now) <= pointTolerance(&inst->s.data, now))) {
+        logError(&inst->log, "fmi2DoStep: currentCommunicationPoint = %.17g does not match the FMU's time %.17g.", tc, now);
+        return 0;
+    }
+    if (H > 0 && !(tc + H > tc)) {
+        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g s does not advance the time %.17g s: "
+                 "doubles there are %g s apart.", H, tc, spacing(tc));
+        return 0;
+    }
+    if (H > 0 && !(tc + H > now)) {
+        logError(&inst->log, "fmi2DoStep: the step from currentCommunicationPoint = %.17g s ends at %.17g s, "
+                 "not after the FMU's time %.17g s.", tc, tc + H, now);
+        return 0;
+    }
+    return 1;
+}
+
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
     fmi2Status status;
-    double now;
+    ModelState before;
+    double time, lastTime;
     ENTER("fmi2DoStep", StepComplete);
     LOG_CALL(inst,
                "fmi2DoStep(currentCommunicationPoint=%.17g, communicationStepSize=%.17g, noSetFMUStatePriorToCurrentPoint=%d)",
                currentCommunicationPoint, communicationStepSize, (int)noSetFMUStatePriorToCurrentPoint);
-    now = inst->s.data.time;
-    if (!isfinite(communicationStepSize) || communicationStepSize < 0) {
-        logError(&inst->log, "fmi2DoStep: communicationStepSize = %g must be finite and >= 0.", communicationStepSize);
-        return fmi2Error;
-    }
-    if (!(fabs(currentCommunicationPoint - now) <= 1e-9 * fmax(1.0, fabs(now)))) {
-        logError(&inst->log, "fmi2DoStep: currentCommunicationPoint = %.17g does not match the FMU's time %.17g.",
-                 currentCommunicationPoint, now);
-        return fmi2Error;
-    }
-    inst->s.data.time = currentCommunicationPoint;
+    if (!validStep(inst, currentCommunicationPoint, communicationStepSize)) return fmi2Error;
+    // A step of 0 leaves the time as it is: repeated, it must not drift.
     if (communicationStepSize == 0) return fmi2OK;
+    if (!withinCap(inst, currentCommunicationPoint, communicationStepSize)) return fmi2Error;
+    // An error leaves the instance as it was; a discard keeps the last valid internal step.
+    before = inst->s.data.state;
+    time = inst->s.data.time;
+    lastTime = inst->s.lastSuccessfulTime;
+    inst->s.data.time = currentCommunicationPoint;
     status = integrate(inst, currentCommunicationPoint, communicationStepSize);
+    if (status == fmi2OK && modelCheckState(&inst->s.data, &inst->log) != fmi2OK) {
+        logError(&inst->log, "fmi2DoStep: The step from t = %.17g s by %g s would leave a non-finite internal "
+                 "state (see above): refused, the FMU stays at t = %.17g s.",
+                 currentCommunicationPoint, communicationStepSize, time);
+        status = fmi2Error;
+    }
+    if (status == fmi2Error) {
+        inst->s.data.state = before;
+        inst->s.data.time = time;
+        inst->s.lastSuccessfulTime = lastTime;
+        return status;
+    }
     invalidateValues(inst);
     if (status == fmi2Discard) {
         inst->s.terminated = 1;

@@ -10,6 +10,9 @@
 #include "fmi2Functions.h"
 
 #define PI 3.14159265358979323846
+// The shortest period or internal step a model accepts (s): with it the shared
+// loop's cap on internal steps per doStep (fmi2_cosim.c) bounds a doStep's time.
+#define MIN_PERIOD 1e-9
 
 typedef enum { TYPE_REAL, TYPE_INTEGER, TYPE_BOOLEAN } VariableType;
 typedef enum { CAUSALITY_PARAMETER, CAUSALITY_INPUT, CAUSALITY_OUTPUT, CAUSALITY_LOCAL } Causality;
@@ -37,6 +40,7 @@ typedef struct {
     double time;            // the model's current time (s)
     ModelVariables var;     // every FMI variable
     ModelState state;       // the model's internal state (integrator, integral...)
+    int inputsSet;          // 1 once the importer has set an input (since instantiation or reset)
 } ModelData;
 
 // How a model reports a sentence to the importer's logger.
@@ -51,6 +55,9 @@ void logDiscard(const Logger *log, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+
+// "Parameter <name> = <value> s is not allowed: it must be >= MIN_PERIOD s." unless value >= MIN_PERIOD.
+int checkPeriod(const Logger *log, const char *name, double value);
 
 // ---- hooks each model implements (model.c) ----
 
@@ -79,5 +86,9 @@ double modelInternalStep(const ModelData *md);
 // equations jump (a noise sample, a failure); INFINITY if none. The shared
 // loop ends an internal step there so that no RK4 step straddles a jump.
 double modelNextEventTime(const ModelData *md);
+
+// At least the number of times modelNextEventTime would cut the internal grid
+// over (t0, t1]: the shared loop counts them against its cap before it starts.
+double modelEventCount(const ModelData *md, double t0, double t1);
 
 #endif

@@ -101,7 +101,7 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     ok &= positive(log, "Jx", p->Jx, "kg m2");
     ok &= positive(log, "Jy", p->Jy, "kg m2");
     ok &= positive(log, "Jz", p->Jz, "kg m2");
-    ok &= positive(log, "h_int", p->h_int, "s");
+    ok &= checkPeriod(log, "h_int", p->h_int);
     for (i = 0; i < N_DOF; i++) {
         snprintf(name, sizeof name, "k1[%d]", i + 1);
         ok &= positive(log, name, p->k1[i], "1/s");
@@ -117,11 +117,30 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     return ok ? fmi2OK : fmi2Error;
 }
 
-void modelInitialize(ModelData *md) {
+// e2(0) from the inputs as they are now.
+static void takeInitialError(ModelData *md) {
     double e1[N_DOF];
-    int i;
     filteredError(&md->var, md->time, e1, md->state.e2_0);
+}
+
+// e2(0) comes from the inputs set before fmi2ExitInitializationMode. An
+// importer may also set them only after it (legal FMI): then e2(0) stays
+// pending and is taken from the first inputs it sets, when u is first
+// evaluated after them, at the latest at the first doStep (see
+// pendingInitialError); until then u = v(0).
+void modelInitialize(ModelData *md) {
+    int i;
+    takeInitialError(md);
+    md->state.e2_0_pending = !md->inputsSet;
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
+}
+
+// While e2(0) is pending it follows the inputs; it is fixed at a step, or at
+// an evaluation once an input has been set.
+static void pendingInitialError(ModelData *md, int stepping) {
+    if (!md->state.e2_0_pending) return;
+    takeInitialError(md);
+    if (stepping || md->inputsSet) md->state.e2_0_pending = 0;
 }
 
 // The diagonal of the nominal g_o(x) of Eq. (4) at the measured attitude.
@@ -149,6 +168,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     const double phi = p->x[1], theta = p->x[2];
     double go[N_DOF];
     int i;
+    pendingInitialError(md, 0);
     reference(p, md->time, p->x_d, p->x_d_dot);
     errors(p, p->x_d, p->x_d_dot, p->e1, p->e2);
     if (!(fabs(phi) < PI / 2 && fabs(theta) < PI / 2)) {
@@ -185,6 +205,7 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
     (void)log;
+    pendingInitialError(md, 1);
     filteredError(p, md->time, e1, e2);
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) nominalGain(p, go);
@@ -194,6 +215,10 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
 
 fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
     int i;
+    if (md->state.e2_0_pending != 0 && md->state.e2_0_pending != 1) {
+        logError(log, "The controller's flag e2_0_pending = %d is not 0 or 1.", md->state.e2_0_pending);
+        return fmi2Error;
+    }
     for (i = 0; i < N_DOF; i++) {
         if (!isfinite(md->state.I[i]) || !isfinite(md->state.e2_0[i])) {
             logError(log, "The controller's integral I[%d] = %g or e2(0)[%d] = %g is not finite.",
@@ -209,4 +234,9 @@ double modelInternalStep(const ModelData *md) { return md->var.h_int; }
 double modelNextEventTime(const ModelData *md) {
     (void)md;
     return INFINITY;
+}
+
+double modelEventCount(const ModelData *md, double t0, double t1) {
+    (void)md; (void)t0; (void)t1;
+    return 0.0;
 }

@@ -17,8 +17,6 @@
 
 #define NOISE_STREAM_DISTURBANCE 0u
 #define NOISE_STREAM_SENSOR 1u
-// Periods and steps: shorter ones would take more internal steps than a run can afford.
-#define MIN_PERIOD 1e-9
 
 static const char *const CHANNEL[N_DOF] = { "z", "phi", "theta", "psi" };
 
@@ -202,12 +200,6 @@ static int nonNegative(const Logger *log, const char *name, double value, const 
     return 0;
 }
 
-static int period(const Logger *log, const char *name, double value) {
-    if (value >= MIN_PERIOD) return 1;
-    logError(log, "Parameter %s = %g s is not allowed: it must be >= %g s.", name, value, MIN_PERIOD);
-    return 0;
-}
-
 static int inUnitRange(const Logger *log, const char *name, double value) {
     if (value >= 0 && value <= 1) return 1;
     logError(log, "Parameter %s = %g is not allowed: it must be in [0, 1].", name, value);
@@ -227,7 +219,7 @@ static int checkBeyondPaper(const ModelVariables *p, const Logger *log) {
                  "(the RK4 integration of the motor lag would diverge).", p->tau_m, p->h_int, 0.5 * p->h_int);
         ok = 0;
     }
-    ok &= period(log, "T_n", p->T_n);
+    ok &= checkPeriod(log, "T_n", p->T_n);
     ok &= inUnitRange(log, "fail_eta", p->fail_eta);
     if (p->actuator < 0 || p->actuator > 1) {
         logError(log, "Parameter actuator = %d is not allowed: it must be 0 (ideal) or 1 (rotors).", (int)p->actuator);
@@ -262,8 +254,8 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     ok &= positive(log, "Jy", p->Jy, "kg m2");
     ok &= positive(log, "Jz", p->Jz, "kg m2");
     ok &= positive(log, "g_grav", p->g_grav, "m/s2");
-    ok &= period(log, "h_int", p->h_int);
-    ok &= period(log, "T_d", p->T_d);
+    ok &= checkPeriod(log, "h_int", p->h_int);
+    ok &= checkPeriod(log, "T_d", p->T_d);
     for (i = 0; i < N_DOF; i++) {
         snprintf(name, sizeof name, "b[%d]", i + 1);
         ok &= positive(log, name, p->b[i], "");
@@ -398,6 +390,16 @@ static double nextGustEvent(const ModelVariables *p, double t, double next) {
         }
     }
     return next;
+}
+
+// Noise samples, the failure and the gusts' kinks: at most one cut of the grid each in (t0, t1].
+double modelEventCount(const ModelData *md, double t0, double t1) {
+    const ModelVariables *p = &md->var;
+    double count = noiseOn(p) ? floor((t1 - t0) / p->T_d) + 1.0 : 0.0;
+    int i;
+    if (rotorMode(p) && p->fail_rotor > 0) count += 1.0;
+    for (i = 0; i < N_DOF; i++) count += (gustOn(p, i) ? 4.0 : 0.0);
+    return count;
 }
 
 double modelNextEventTime(const ModelData *md) {
