@@ -339,6 +339,12 @@ def final_model_description(iface: Interface, c_files: list[str]) -> str:
     return text
 
 
+def model_notes(iface: Interface) -> str:
+    """fmu/<model>/notes.html, the model's own paragraphs of its documentation, if it has one."""
+    notes = ROOT / "fmu" / MODELS[iface.model] / "notes.html"
+    return notes.read_text(encoding="utf-8") if notes.exists() else ""
+
+
 def documentation(iface: Interface) -> str:
     rows = []
     for v in iface.variables:
@@ -356,6 +362,7 @@ table{{border-collapse:collapse}}</style></head>
 "Robust Attitude Tracking Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012,
 Section V. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
 internal steps of at most h_int.</p>
+{model_notes(iface)}
 <table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
 <th>default</th><th>unit</th><th>description</th></tr>
 {chr(10).join(rows)}

@@ -36,7 +36,8 @@ def test_bad_input_under_sanitizers(tmp_path):
     env = os.environ | {"LD_PRELOAD": str(runtime), "QRISE_FMU_DIR": str(out), "PYTHONMALLOC": "malloc",
                         "ASAN_OPTIONS": "detect_leaks=0", "UBSAN_OPTIONS": "print_stacktrace=1"}
     run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
-                          "tests/test_fmu_bad_input.py", "tests/test_fmu_state.py"],
+                          "tests/test_fmu_bad_input.py", "tests/test_fmu_state.py",
+                          "tests/test_fmu_hardening.py"],
                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
     output = run.stdout + run.stderr
     assert not [r for r in REPORTS if r in output], output[-5000:]
