@@ -12,6 +12,7 @@ stepping loop in C (build/lib/libcosimloop.so).
 
     python build.py              # build/fmus/*.fmu
     python build.py --sanitize   # build/fmus-sanitize/*.fmu, with ASan and UBSan
+    python build.py --fuzz       # the same into build/fuzz/fmus/, and the FMI fuzzer build/fuzz/fmi_fuzz
 """
 from __future__ import annotations
 
@@ -447,19 +448,41 @@ def build_native_loop(target: Path) -> Path:
     return target
 
 
+FUZZ_FLAGS = ["-std=c11", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wshadow", "-Wstrict-prototypes",
+              "-Wmissing-prototypes", "-Wconversion", "-Wno-sign-conversion"]
+
+
+def build_fuzzer(target: Path) -> Path:
+    """The FMI fuzzer (tests/fuzz/fmi_fuzz.c) with ASan and UBSan: it loads the sanitizer build's FMUs through dlopen."""
+    source = ROOT / "tests" / "fuzz" / "fmi_fuzz.c"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    command = ["cc", *FUZZ_FLAGS, *SANITIZE_FLAGS, "-I", str(fmi_headers()), "-o", str(target), str(source),
+               "-ldl", "-lm"]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise BuildError(f"compiling {source.name} failed:\n{result.stderr}")
+    return target
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sanitize", action="store_true",
                         help="build with AddressSanitizer and UndefinedBehaviorSanitizer into build/fmus-sanitize/")
-    parser.add_argument("--out", type=Path, help="output folder (default build/fmus or build/fmus-sanitize)")
+    parser.add_argument("--fuzz", action="store_true",
+                        help="the --sanitize build into build/fuzz/fmus/ and the FMI fuzzer build/fuzz/fmi_fuzz "
+                             "(run it with tests/fuzz/fuzz.py or make fuzz)")
+    parser.add_argument("--out", type=Path, help="output folder (default build/fmus, build/fmus-sanitize or build/fuzz/fmus)")
     args = parser.parse_args(argv)
-    out = args.out or ROOT / "build" / ("fmus-sanitize" if args.sanitize else "fmus")
-    work = ROOT / "build" / ("stage-sanitize" if args.sanitize else "stage")
+    sanitize = args.sanitize or args.fuzz
+    out = args.out or ROOT / "build" / ("fuzz/fmus" if args.fuzz else "fmus-sanitize" if sanitize else "fmus")
+    work = ROOT / "build" / ("stage-sanitize" if sanitize else "stage")
     try:
         for model in MODELS:
-            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, args.sanitize)
+            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
-        if not args.sanitize:
+        if args.fuzz:
+            print(f"built {build_fuzzer(ROOT / 'build' / 'fuzz' / 'fmi_fuzz').relative_to(ROOT)}")
+        if not sanitize:
             loop = build_native_loop(ROOT / "build" / "lib" / "libcosimloop.so")
             print(f"built {loop.relative_to(ROOT)}")
             from cosim.container import build_paper_closed_loop  # ClosedLoop.fmu, the paper's defaults

@@ -625,7 +625,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate) {
     if (isNull(inst, "fmi2GetFMUstate", FMUstate, "FMUstate")) return fmi2Error;
     state = stateToFill(inst, "fmi2GetFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    *state = inst->s;
+    memcpy(state, &inst->s, sizeof *state);   // padding too: images of one state are equal byte for byte
     return fmi2OK;
 }
 
@@ -635,7 +635,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
     LOG_CALL(inst, "fmi2SetFMUstate(FMUstate=%p)", FMUstate);
     state = ownState(inst, "fmi2SetFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    inst->s = *state;
+    memcpy(&inst->s, state, sizeof inst->s);
     return fmi2OK;
 }
 
@@ -747,7 +747,9 @@ static int validFlags(Instance *inst, const Snapshot *s) {
     }
     if ((s->terminated != 0 && s->terminated != 1) || (s->valuesValid != 0 && s->valuesValid != 1) ||
         (s->data.inputsSet != 0 && s->data.inputsSet != 1) ||
-        !isfinite(s->data.time) || !isfinite(s->lastSuccessfulTime)) {
+        !isfinite(s->data.time) || !isfinite(s->lastSuccessfulTime) ||
+        // once initialised, every step that returns leaves the two times equal
+        ((s->machineState & MASK_STATUS) && s->lastSuccessfulTime != s->data.time)) {
         logError(&inst->log, "%s: The serialized state is corrupt: its status flags or times are not valid.", fn);
         return 0;
     }
@@ -812,7 +814,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
     if (!validSnapshot(inst, &snapshot)) return fmi2Error;
     state = stateToFill(inst, "fmi2DeSerializeFMUstate", FMUstate);
     if (!state) return fmi2Error;
-    *state = snapshot;
+    memcpy(state, &snapshot, sizeof *state);
     return fmi2OK;
 }
 
@@ -854,7 +856,9 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 // Internal steps on the grid t0 + k h, ending exactly at t0 + H; a step is cut
 // short at a model event so that no RK4 step integrates across a jump.
-#define MAX_INTERNAL_STEPS 1e8   // per doStep: past this a step is an error, not an endless loop
+// Per doStep: past this a step is an error, not an hour-long call (about 10 s
+// of CPU at the plant's cost per internal step); an importer splits it.
+#define MAX_INTERNAL_STEPS 1e7
 
 // Every internal step the doStep would take, grid points and model events
 // alike, counted before the first one: a step that would run for hours is
@@ -948,7 +952,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
     before = inst->s.data.state;
     time = inst->s.data.time;
     lastTime = inst->s.lastSuccessfulTime;
-    inst->s.data.time = currentCommunicationPoint;
+    inst->s.data.time = inst->s.lastSuccessfulTime = currentCommunicationPoint;
     status = integrate(inst, currentCommunicationPoint, communicationStepSize);
     if (status == fmi2OK && modelCheckState(&inst->s.data, &inst->log) != fmi2OK) {
         logError(&inst->log, "fmi2DoStep: The step from t = %.17g s by %g s would leave a non-finite internal "
