@@ -70,6 +70,9 @@ def test_all_categories_with_no_names_include_the_trace(plant, new):
     assert inst.raw("fmi2SetDebugLogging", inst.slave.component, 0, 0, None) == OK
     inst.slave.enterInitializationMode()
     assert _trace(inst)[1:] == ["fmi2SetDebugLogging(loggingOn=0, nCategories=0)"]   # traced, then off
+    logged = len(inst.log)
+    assert inst.raw("fmi2DoStep", inst.slave.component, 0.0, 0.1, 1) == ERROR     # every category is off
+    assert len(inst.log) == logged
 
 
 def test_an_unknown_category_changes_no_category(plant, new):

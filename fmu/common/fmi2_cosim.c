@@ -856,8 +856,8 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 // Internal steps on the grid t0 + k h, ending exactly at t0 + H; a step is cut
 // short at a model event so that no RK4 step integrates across a jump.
-// Per doStep: past this a step is an error, not an hour-long call (about 10 s
-// of CPU at the plant's cost per internal step); an importer splits it.
+// Per doStep: past this a step is an error, not an hour-long call (1e7 take
+// the plant 2-4 s of CPU, README); an importer splits it.
 #define MAX_INTERNAL_STEPS 1e7
 
 // Every internal step the doStep would take, grid points and model events
