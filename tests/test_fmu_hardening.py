@@ -92,9 +92,23 @@ def test_controller_overflowing_input_is_an_error_naming_the_variable(controller
 def test_plant_overflowing_sensor_noise_is_an_error_naming_the_output(plant, new):
     """seed_n = 35 draws 3.12 standard deviations first: 1e308 times it overflows."""
     inst = new(plant, {"sigma_xdot[1]": 1e308, "seed_n": 35})
-    assert inst.status_of(inst.slave.getReal, [plant.vr("x[1]")]) == ERROR
+    assert inst.get1("x[1]") == 0.0                 # what is finite is served
+    assert inst.status_of(inst.slave.getReal, [plant.vr("x[1]"), plant.vr("xdot[1]")]) == ERROR
     assert inst.last() == ("fmi2GetReal: Variable xdot[1] = inf is not finite: the inputs and parameters are finite, "
                            "but QuadrotorPlant's equations overflow with them.")
+    assert _deserialize(inst, _image(inst)) == OK   # its own state stays a valid one
+
+
+def test_in_initialization_mode_a_non_finite_value_names_the_parameter_behind_it(plant, new):
+    """m = 0 is refused at fmi2ExitInitializationMode; before it x is served, xddot = u/m is not."""
+    inst = new(plant, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    inst.set({"m": 0.0})
+    assert inst.get1("x[2]") == 0.1
+    assert inst.status_of(inst.slave.getReal, [plant.vr("xddot[1]")]) == ERROR
+    assert inst.log[-2][2] == "Parameter m = 0 kg is not physical: it must be > 0."
+    assert inst.last() == "fmi2GetReal: Variable xddot[1] = inf is not finite with these parameters (see above)."
 
 
 # ------------------------------------------------------------------ 4. deserialised outputs, locals, Booleans

@@ -168,31 +168,38 @@ static double realAt(const ModelVariables *var, const VariableInfo *info) {
     return *(const double *)((const char *)var + info->offset);
 }
 
-// Inputs and parameters are finite and in range, yet the equations can still
-// overflow (an input of 1e308 times a gain): such a result is an error, never served.
-static int finiteResults(Instance *inst, const char *function) {
+// Every Real output and local finite: only then are the values current
+// (valuesValid), and only then does an image that says so pass deserialisation.
+static int finiteResults(const Instance *inst) {
     size_t k;
     for (k = 0; k < inst->nResults; k++) {
-        const VariableInfo *info = variableAt(inst->results[k]);
-        const double value = realAt(&inst->s.data.var, info);
-        if (!isfinite(value)) {
-            logError(&inst->log, "%s: Variable %s = %g is not finite: the inputs and parameters are finite, "
-                     "but %s's equations overflow with them.", function, info->name, value, MODEL_IDENTIFIER);
-            return 0;
-        }
+        if (!isfinite(realAt(&inst->s.data.var, variableAt(inst->results[k])))) return 0;
     }
     return 1;
 }
 
-static fmi2Status updateValues(Instance *inst, const char *function) {
+static fmi2Status updateValues(Instance *inst) {
     fmi2Status status;
     if (inst->s.valuesValid) return fmi2OK;
     // In initialization mode the state follows the parameters as they are set.
     if (inst->s.machineState == InitializationMode) modelInitialize(&inst->s.data);
     status = modelCalculateValues(&inst->s.data, &inst->log);
-    if (status == fmi2OK && !finiteResults(inst, function)) status = fmi2Error;
-    if (status == fmi2OK) inst->s.valuesValid = 1;
+    if (status == fmi2OK && finiteResults(inst)) inst->s.valuesValid = 1;
     return status;
+}
+
+// Inputs and parameters are finite and in range, yet the equations can still
+// overflow (an input of 1e308 times a gain, or m = 0 before
+// fmi2ExitInitializationMode has checked it): such a value is never served.
+static fmi2Status notFinite(Instance *inst, const char *function, const VariableInfo *info, double value) {
+    if (inst->s.machineState == InitializationMode && modelCheckParameters(&inst->s.data, &inst->log) != fmi2OK) {
+        logError(&inst->log, "%s: Variable %s = %g is not finite with these parameters (see above).", function,
+                 info->name, value);
+    } else {
+        logError(&inst->log, "%s: Variable %s = %g is not finite: the inputs and parameters are finite, "
+                 "but %s's equations overflow with them.", function, info->name, value, MODEL_IDENTIFIER);
+    }
+    return fmi2Error;
 }
 
 int checkPeriod(const Logger *log, const char *name, double value) {
@@ -443,12 +450,13 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     fmi2Status status;
     ENTER("fmi2GetReal", MASK_GET);
     CHECK_ARRAYS("fmi2GetReal");
-    status = updateValues(inst, "fmi2GetReal");
+    status = updateValues(inst);
     if (status > fmi2Warning) return status;
     for (i = 0; i < nvr; i++) {
         const VariableInfo *info = lookup(inst, "fmi2GetReal", vr[i], TYPE_REAL);
         if (!info) return fmi2Error;
         value[i] = *(const double *)address(inst, info);
+        if (!isfinite(value[i])) return notFinite(inst, "fmi2GetReal", info, value[i]);
         LOG_CALL(inst, "fmi2GetReal(vr=%u) = %.17g", (unsigned)vr[i], value[i]);
     }
     return status;

@@ -10,6 +10,7 @@
 //     error is logged whenever errors are asked for;
 //   - a NULL instance, an FMUstate that is not the instance's own and
 //     fmi2Instantiate with a wrong GUID or no allocator are refused;
+//   - an image of the instance's own state, as serialised, deserialises;
 //   - fmi2FreeInstance frees every block the instance allocated;
 //   - no call runs longer than --call-limit seconds (alarm), and no sanitizer
 //     report (build.py --fuzz builds this harness and the FMUs with ASan and
@@ -882,6 +883,7 @@ static Outcome actSerialize(Run *run, Slot *s) {
         o.status = api->DeSerializeFMUstate(s->c, (const fmi2Byte *)image, size, &q);
         if (o.status == fmi2OK && q && !isOwn(s, q)) keepState(run, s, q);
         if (o.status == fmi2OK && mutated) run->mutantsAccepted++;
+        if (o.status != fmi2OK && !mutated) fail(run, "the instance refused an image of its own state");
         if (o.status == fmi2OK && q && chance(&run->rng, 0.6)) {
             snprintf(ctx.what, sizeof ctx.what, "fmi2SetFMUstate(deserialized%s)", mutated ? " from a mutated image" : "");
             o.status = api->SetFMUstate(s->c, q);
