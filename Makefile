@@ -7,12 +7,15 @@
 # make toolchains installs (apt-get, only what is missing) mingw-w64 and Wine: the
 # win64 binaries and their test need them. make cross-check writes the FMI
 # cross-check package (build/cross-check/).
+# make fuzz runs the FMI fuzzer for FUZZ_SECONDS per FMU (default 600) under ASan and UBSan.
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip install --quiet --disable-pip-version-check
 
-.PHONY: setup toolchains fmus paper test cross-check claims clean
+FUZZ_SECONDS ?= 600
+
+.PHONY: setup toolchains fmus paper test cross-check claims fuzz clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock setup.py
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +39,10 @@ test: setup
 
 cross-check: fmus
 	$(PY) tools/cross_check.py
+
+fuzz: setup
+	$(PY) build.py --fuzz
+	$(PY) tests/fuzz/fuzz.py --seconds $(FUZZ_SECONDS)
 
 clean:
 	rm -rf build results

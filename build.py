@@ -13,6 +13,7 @@ stepping loop in C (build/lib/libcosimloop.so).
 
     python build.py              # build/fmus/*.fmu
     python build.py --sanitize   # build/fmus-sanitize/*.fmu, with ASan and UBSan
+    python build.py --fuzz       # the same into build/fuzz/fmus/, and the FMI fuzzer build/fuzz/fmi_fuzz
 """
 from __future__ import annotations
 
@@ -380,6 +381,10 @@ def default_source(iface: Interface, v: Variable, scenario: dict[str, str]) -> s
     if changed:
         return f"not in the paper: scenarios/paper.toml sets {set_by}"
     return "not in the paper: a reading or an addition, neutral or off by default"
+def model_notes(iface: Interface) -> str:
+    """fmu/<model>/notes.html, the model's own paragraphs of its documentation, if it has one."""
+    notes = ROOT / "fmu" / MODELS[iface.model] / "notes.html"
+    return notes.read_text(encoding="utf-8") if notes.exists() else ""
 
 
 def documentation(iface: Interface) -> str:
@@ -421,6 +426,7 @@ defaults here: {html.escape(", ".join(differs)) or "nothing"}.</p>
 internal steps of at most h_int. Every variable is listed, locals too: an importer reads a local
 with fmi2GetReal by its value reference (fmpy's <code>info</code> lists only parameters, inputs and
 outputs; cosim records inputs, outputs and locals as columns named <code>{DOC_SECTIONS.get(iface.model, "model")}.NAME</code>).</p>
+{model_notes(iface)}
 {chr(10).join(sections)}
 </body></html>
 """
@@ -568,19 +574,41 @@ def build_native_loop(target: Path) -> Path:
     return target
 
 
+FUZZ_FLAGS = ["-std=c11", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wshadow", "-Wstrict-prototypes",
+              "-Wmissing-prototypes", "-Wconversion", "-Wno-sign-conversion"]
+
+
+def build_fuzzer(target: Path) -> Path:
+    """The FMI fuzzer (tests/fuzz/fmi_fuzz.c) with ASan and UBSan: it loads the sanitizer build's FMUs through dlopen."""
+    source = ROOT / "tests" / "fuzz" / "fmi_fuzz.c"
+    target.parent.mkdir(parents=True, exist_ok=True)
+    command = ["cc", *FUZZ_FLAGS, *SANITIZE_FLAGS, "-I", str(fmi_headers()), "-o", str(target), str(source),
+               "-ldl", "-lm"]
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise BuildError(f"compiling {source.name} failed:\n{result.stderr}")
+    return target
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sanitize", action="store_true",
                         help="build with AddressSanitizer and UndefinedBehaviorSanitizer into build/fmus-sanitize/")
-    parser.add_argument("--out", type=Path, help="output folder (default build/fmus or build/fmus-sanitize)")
+    parser.add_argument("--fuzz", action="store_true",
+                        help="the --sanitize build into build/fuzz/fmus/ and the FMI fuzzer build/fuzz/fmi_fuzz "
+                             "(run it with tests/fuzz/fuzz.py or make fuzz)")
+    parser.add_argument("--out", type=Path, help="output folder (default build/fmus, build/fmus-sanitize or build/fuzz/fmus)")
     args = parser.parse_args(argv)
-    out = args.out or ROOT / "build" / ("fmus-sanitize" if args.sanitize else "fmus")
-    work = ROOT / "build" / ("stage-sanitize" if args.sanitize else "stage")
+    sanitize = args.sanitize or args.fuzz
+    out = args.out or ROOT / "build" / ("fuzz/fmus" if args.fuzz else "fmus-sanitize" if sanitize else "fmus")
+    work = ROOT / "build" / ("stage-sanitize" if sanitize else "stage")
     try:
         for model in MODELS:
-            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, args.sanitize)
+            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
-        if not args.sanitize:
+        if args.fuzz:
+            print(f"built {build_fuzzer(ROOT / 'build' / 'fuzz' / 'fmi_fuzz').relative_to(ROOT)}")
+        if not sanitize:
             loop = build_native_loop(ROOT / "build" / "lib" / "libcosimloop.so")
             print(f"built {loop.relative_to(ROOT)}")
             from cosim.container import build_paper_closed_loop  # ClosedLoop.fmu, the paper's defaults

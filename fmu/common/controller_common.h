@@ -97,7 +97,7 @@ static inline int ctrlCheckAirframe(const ModelVariables *p, const Logger *log) 
     ok &= ctrlPositive(log, "Jx", p->Jx, "kg m2");
     ok &= ctrlPositive(log, "Jy", p->Jy, "kg m2");
     ok &= ctrlPositive(log, "Jz", p->Jz, "kg m2");
-    ok &= ctrlPositive(log, "h_int", p->h_int, "s");
+    ok &= checkPeriod(log, "h_int", p->h_int);
     return ok;
 }
 

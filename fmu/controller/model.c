@@ -45,11 +45,30 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     return ok ? fmi2OK : fmi2Error;
 }
 
-void modelInitialize(ModelData *md) {
+// e2(0) from the inputs as they are now.
+static void takeInitialError(ModelData *md) {
     double e1[N_DOF];
-    int i;
     ctrlErrors(&md->var, md->time, md->var.alpha1, e1, md->state.e2_0);
+}
+
+// e2(0) comes from the inputs set before fmi2ExitInitializationMode. An
+// importer may also set them only after it (legal FMI): then e2(0) stays
+// pending and is taken from the first inputs it sets, when u is first
+// evaluated after them, at the latest at the first doStep (see
+// pendingInitialError); until then u = v(0).
+void modelInitialize(ModelData *md) {
+    int i;
+    takeInitialError(md);
+    md->state.e2_0_pending = !md->inputsSet;
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
+}
+
+// While e2(0) is pending it follows the inputs; it is fixed at a step, or at
+// an evaluation once an input has been set.
+static void pendingInitialError(ModelData *md, int stepping) {
+    if (!md->state.e2_0_pending) return;
+    takeInitialError(md);
+    if (stepping || md->inputsSet) md->state.e2_0_pending = 0;
 }
 
 // v of the integral form for channel i with filtered error e2.
@@ -62,6 +81,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     ModelVariables *p = &md->var;
     double go[N_DOF];
     int i;
+    pendingInitialError(md, 0);
     ctrlReference(p, md->time, p->x_d, p->x_d_dot);
     quadErrors(p->x, p->xdot, p->x_d, p->x_d_dot, p->alpha1, p->e1, p->e2);
     if (ctrlCheckAttitude(p, log) != fmi2OK) return fmi2Error;
@@ -86,6 +106,7 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
     (void)log;
+    pendingInitialError(md, 1);
     ctrlErrors(p, md->time, p->alpha1, e1, e2);
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) ctrlNominalGain(p, go);
@@ -95,6 +116,10 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
 
 fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
     int i;
+    if (md->state.e2_0_pending != 0 && md->state.e2_0_pending != 1) {
+        logError(log, "The controller's flag e2_0_pending = %d is not 0 or 1.", md->state.e2_0_pending);
+        return fmi2Error;
+    }
     for (i = 0; i < N_DOF; i++) {
         if (!isfinite(md->state.I[i]) || !isfinite(md->state.e2_0[i])) {
             logError(log, "The controller's integral I[%d] = %g or e2(0)[%d] = %g is not finite.",
@@ -110,4 +135,9 @@ double modelInternalStep(const ModelData *md) { return md->var.h_int; }
 double modelNextEventTime(const ModelData *md) {
     (void)md;
     return INFINITY;
+}
+
+double modelEventCount(const ModelData *md, double t0, double t1) {
+    (void)md; (void)t0; (void)t1;
+    return 0.0;
 }
