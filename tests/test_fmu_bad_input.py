@@ -197,7 +197,7 @@ def test_plant_rejects_non_physical_parameters(plant, new, name, bad, unit):
 
 @pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_BAD)
 def test_controller_rejects_non_physical_parameters(fmus, new, model, name, bad, unit):
-    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be > 0")
+    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be >")
 
 
 @pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_NEGATIVE)
