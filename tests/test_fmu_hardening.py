@@ -330,3 +330,28 @@ def test_e2_0_pending_until_the_first_step_without_any_input(controller, new):
 def test_the_controllers_documentation_says_how_e2_0_is_taken(controller):
     text = (controller.unzipdir / "documentation" / "index.html").read_text()
     assert "e2(0)" in text and "only after initialisation" in text
+
+
+def test_inputs_that_overflow_e2_0_are_refused_at_exit_of_initialization(controller, new):
+    """Found by the fuzzer: e2(0) = inf made an instance whose own serialised state it refused."""
+    inst = new(controller, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    inst.set({"x[1]": 1e308, "xdot[1]": 1e308})
+    assert inst.status_of(inst.slave.exitInitializationMode) == ERROR
+    assert "The controller's integral I[1] = 0 or e2(0)[1] = inf is not finite." in inst.messages()
+    assert inst.last() == ("fmi2ExitInitializationMode: The initial state is not finite with these inputs and "
+                           "parameters (see above).")
+    inst.set({"x[1]": 0.0, "xdot[1]": 0.0})          # still in initialization mode: correct them
+    assert inst.status_of(inst.slave.exitInitializationMode) == OK
+
+
+def test_late_inputs_that_overflow_e2_0_are_refused_and_leave_it_open(controller, new):
+    inst = new(controller)                           # no input set before initialisation ended
+    inst.set({"x[1]": 1e308, "xdot[1]": 1e308})
+    assert inst.status_of(inst.slave.getReal, [controller.vr("u[1]")]) == ERROR
+    assert inst.last() == ("The inputs give e2(0)[1] = inf, which is not finite: they overflow "
+                           "e2 = xdot - x_d_dot + alpha1 (x - x_d).")
+    assert _deserialize(inst, _image(inst)) == OK    # its own state stays a valid one
+    inst.set({"x[1]": 6.0, "xdot[1]": 0.1})
+    np.testing.assert_array_equal(inst.get(vector("v")), inst.get(vector("v0")))   # e2(0) from these

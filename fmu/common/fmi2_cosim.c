@@ -359,6 +359,12 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     // then asks for reset or free, and this FMU also accepts corrected values and a new exit.
     if (modelCheckParameters(&inst->s.data, &inst->log) != fmi2OK) return fmi2Error;
     modelInitialize(&inst->s.data);
+    // Finite inputs can still overflow the initial state (the controller's e2(0)): refused the same way.
+    if (modelCheckState(&inst->s.data, &inst->log) != fmi2OK) {
+        logError(&inst->log, "fmi2ExitInitializationMode: The initial state is not finite with these inputs and "
+                 "parameters (see above).");
+        return fmi2Error;
+    }
     inst->s.machineState = StepComplete;
     inst->s.lastSuccessfulTime = inst->s.data.time;
     invalidateValues(inst);

@@ -117,30 +117,37 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     return ok ? fmi2OK : fmi2Error;
 }
 
-// e2(0) from the inputs as they are now.
-static void takeInitialError(ModelData *md) {
-    double e1[N_DOF];
-    filteredError(&md->var, md->time, e1, md->state.e2_0);
-}
-
 // e2(0) comes from the inputs set before fmi2ExitInitializationMode. An
 // importer may also set them only after it (legal FMI): then e2(0) stays
 // pending and is taken from the first inputs it sets, when u is first
 // evaluated after them, at the latest at the first doStep (see
 // pendingInitialError); until then u = v(0).
 void modelInitialize(ModelData *md) {
+    double e1[N_DOF];
     int i;
-    takeInitialError(md);
+    filteredError(&md->var, md->time, e1, md->state.e2_0);
     md->state.e2_0_pending = !md->inputsSet;
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
 }
 
 // While e2(0) is pending it follows the inputs; it is fixed at a step, or at
-// an evaluation once an input has been set.
-static void pendingInitialError(ModelData *md, int stepping) {
-    if (!md->state.e2_0_pending) return;
-    takeInitialError(md);
+// an evaluation once an input has been set. Inputs whose e2 overflows are an
+// error that leaves it as it was.
+static fmi2Status pendingInitialError(ModelData *md, int stepping, const Logger *log) {
+    double e1[N_DOF], e2_0[N_DOF];
+    int i;
+    if (!md->state.e2_0_pending) return fmi2OK;
+    filteredError(&md->var, md->time, e1, e2_0);
+    for (i = 0; i < N_DOF; i++) {
+        if (!isfinite(e2_0[i])) {
+            logError(log, "The inputs give e2(0)[%d] = %g, which is not finite: they overflow e2 = xdot - x_d_dot "
+                     "+ alpha1 (x - x_d).", i + 1, e2_0[i]);
+            return fmi2Error;
+        }
+    }
+    for (i = 0; i < N_DOF; i++) md->state.e2_0[i] = e2_0[i];
     if (stepping || md->inputsSet) md->state.e2_0_pending = 0;
+    return fmi2OK;
 }
 
 // The diagonal of the nominal g_o(x) of Eq. (4) at the measured attitude.
@@ -168,7 +175,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     const double phi = p->x[1], theta = p->x[2];
     double go[N_DOF];
     int i;
-    pendingInitialError(md, 0);
+    if (pendingInitialError(md, 0, log) != fmi2OK) return fmi2Error;
     reference(p, md->time, p->x_d, p->x_d_dot);
     errors(p, p->x_d, p->x_d_dot, p->e1, p->e2);
     if (!(fabs(phi) < PI / 2 && fabs(theta) < PI / 2)) {
@@ -204,8 +211,7 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     const ModelVariables *p = &md->var;
     double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
-    (void)log;
-    pendingInitialError(md, 1);
+    if (pendingInitialError(md, 1, log) != fmi2OK) return fmi2Error;
     filteredError(p, md->time, e1, e2);
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) nominalGain(p, go);

@@ -387,6 +387,7 @@ static void fuzzLogger(fmi2ComponentEnvironment environment, fmi2String instance
     }
     va_start(args, message);
     vsnprintf(env->last, sizeof env->last, message, args);
+    if (getenv("FMI_FUZZ_ECHO")) fprintf(stderr, "  log: %s\n", env->last);
     va_end(args);
     env->messages++;
 }
