@@ -45,30 +45,37 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     return ok ? fmi2OK : fmi2Error;
 }
 
-// e2(0) from the inputs as they are now.
-static void takeInitialError(ModelData *md) {
-    double e1[N_DOF];
-    ctrlErrors(&md->var, md->time, md->var.alpha1, e1, md->state.e2_0);
-}
-
 // e2(0) comes from the inputs set before fmi2ExitInitializationMode. An
 // importer may also set them only after it (legal FMI): then e2(0) stays
 // pending and is taken from the first inputs it sets, when u is first
 // evaluated after them, at the latest at the first doStep (see
 // pendingInitialError); until then u = v(0).
 void modelInitialize(ModelData *md) {
+    double e1[N_DOF];
     int i;
-    takeInitialError(md);
+    ctrlErrors(&md->var, md->time, md->var.alpha1, e1, md->state.e2_0);
     md->state.e2_0_pending = !md->inputsSet;
     for (i = 0; i < N_DOF; i++) md->state.I[i] = 0.0;
 }
 
 // While e2(0) is pending it follows the inputs; it is fixed at a step, or at
-// an evaluation once an input has been set.
-static void pendingInitialError(ModelData *md, int stepping) {
-    if (!md->state.e2_0_pending) return;
-    takeInitialError(md);
+// an evaluation once an input has been set. Inputs whose e2 overflows are an
+// error that leaves it as it was.
+static fmi2Status pendingInitialError(ModelData *md, int stepping, const Logger *log) {
+    double e1[N_DOF], e2_0[N_DOF];
+    int i;
+    if (!md->state.e2_0_pending) return fmi2OK;
+    ctrlErrors(&md->var, md->time, md->var.alpha1, e1, e2_0);
+    for (i = 0; i < N_DOF; i++) {
+        if (!isfinite(e2_0[i])) {
+            logError(log, "The inputs give e2(0)[%d] = %g, which is not finite: they overflow e2 = xdot - x_d_dot "
+                     "+ alpha1 (x - x_d).", i + 1, e2_0[i]);
+            return fmi2Error;
+        }
+    }
+    for (i = 0; i < N_DOF; i++) md->state.e2_0[i] = e2_0[i];
     if (stepping || md->inputsSet) md->state.e2_0_pending = 0;
+    return fmi2OK;
 }
 
 // v of the integral form for channel i with filtered error e2.
@@ -81,7 +88,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     ModelVariables *p = &md->var;
     double go[N_DOF];
     int i;
-    pendingInitialError(md, 0);
+    if (pendingInitialError(md, 0, log) != fmi2OK) return fmi2Error;
     ctrlReference(p, md->time, p->x_d, p->x_d_dot);
     quadErrors(p->x, p->xdot, p->x_d, p->x_d_dot, p->alpha1, p->e1, p->e2);
     if (ctrlCheckAttitude(p, log) != fmi2OK) return fmi2Error;
@@ -105,8 +112,7 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     const ModelVariables *p = &md->var;
     double e1[N_DOF], e2[N_DOF], go[N_DOF] = { 1.0, 1.0, 1.0, 1.0 };
     int i;
-    (void)log;
-    pendingInitialError(md, 1);
+    if (pendingInitialError(md, 1, log) != fmi2OK) return fmi2Error;
     ctrlErrors(p, md->time, p->alpha1, e1, e2);
     // The paper's law needs no g_o here: its cosines are a step's cost.
     if (p->limit_u) ctrlNominalGain(p, go);
