@@ -5,8 +5,6 @@ import argparse
 import sys
 from pathlib import Path
 
-from .fmu import FMUError
-from .scenario import ScenarioError
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -193,6 +191,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    # Here, not at the top: --help and argument errors import nothing heavy (fmpy, NumPy).
+    from .fmu import FMUError
+    from .scenario import ScenarioError
     try:
         return args.handler(args)
     except (ScenarioError, FileNotFoundError) as error:

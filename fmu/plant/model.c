@@ -9,6 +9,7 @@
 // multiplies it (set b = 1 for the rotors alone).
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "model_api.h"
 #include "noise.h"
@@ -25,6 +26,8 @@ static const char *const CHANNEL[N_DOF] = { "z", "phi", "theta", "psi" };
 // commands) is taken at the step's start: no step straddles a jump.
 typedef struct {
     const ModelVariables *p;
+    const TermFlags *on;        // the terms that are on (set at initialisation)
+    const GainCache *gain;      // g_o at the step's start state, or NULL
     double noise[N_DOF];        // the held Gaussian sample of this step
     double stepGust[N_DOF];     // the step gusts active over this step
     double eta[N_ROTORS];       // effectiveness over this step (after a failure)
@@ -69,14 +72,56 @@ static int64_t sampleIndex(const ModelVariables *p, double t, double T) {
 
 static int64_t noiseIndex(const ModelVariables *p, double t) { return sampleIndex(p, t, p->T_d); }
 
-static void heldNoise(const ModelVariables *p, double t, double noise[N_DOF]) {
-    int i;
-    const int64_t k = noiseOn(p) ? noiseIndex(p, t) : 0;   // T_d is unchecked while noise is off
-    for (i = 0; i < N_DOF; i++) {
-        noise[i] = p->sigma_d[i] > 0
-            ? p->sigma_d[i] * gaussianSample((uint64_t)(int64_t)p->seed, NOISE_STREAM_DISTURBANCE, (uint32_t)i, (uint64_t)k)
-            : 0.0;
+static uint64_t bitsOf(double x) {
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+static uint64_t drawsTag(const HeldDraws *h, uint64_t seed, uint32_t stream) {
+    uint64_t w[4 + N_SENSED];
+    int c;
+    w[0] = seed;
+    w[1] = stream;
+    w[2] = (uint64_t)h->index;
+    w[3] = h->channels;
+    for (c = 0; c < N_SENSED; c++) w[4 + c] = bitsOf(h->draw[c]);
+    return digestWords(w, 4 + N_SENSED);
+}
+
+// The standard normal draws of sample k of the channels in `channels`: from
+// the cache when it holds exactly them, drawn (and kept) otherwise. A draw
+// is a pure function of its key, so a kept one has the bits of a new one.
+static const double *heldDraws(HeldDraws *h, int32_t seed, uint32_t stream, int64_t k, uint64_t channels) {
+    const uint64_t key = (uint64_t)(int64_t)seed;
+    int c;
+    if (h->index == k && h->channels == channels && h->tag == drawsTag(h, key, stream)) return h->draw;
+    h->index = k;
+    h->channels = channels;
+    for (c = 0; c < N_SENSED; c++) {
+        h->draw[c] = (channels >> c & 1u) ? gaussianSample(key, stream, (uint32_t)c, (uint64_t)k) : 0.0;
     }
+    h->tag = drawsTag(h, key, stream);
+    return h->draw;
+}
+
+static uint64_t noiseChannels(const ModelVariables *p) {
+    uint64_t channels = 0;
+    int i;
+    for (i = 0; i < N_DOF; i++) if (p->sigma_d[i] > 0) channels |= 1u << i;
+    return channels;
+}
+
+static void heldNoise(ModelData *md, double t, double noise[N_DOF]) {
+    const ModelVariables *p = &md->var;
+    const double *draw;
+    int i;
+    if (!md->state.on.noise) {
+        for (i = 0; i < N_DOF; i++) noise[i] = 0.0;
+        return;
+    }
+    draw = heldDraws(&md->state.disturbance, p->seed, NOISE_STREAM_DISTURBANCE, noiseIndex(p, t), noiseChannels(p));
+    for (i = 0; i < N_DOF; i++) noise[i] = p->sigma_d[i] > 0 ? p->sigma_d[i] * draw[i] : 0.0;
 }
 
 static double sinusoids(const ModelVariables *p, int i, double t) {
@@ -110,9 +155,10 @@ static int gustOn(const ModelVariables *p, int i) {
 static void disturbance(const StepContext *ctx, double t, double d[N_DOF]) {
     int i;
     for (i = 0; i < N_DOF; i++) {
-        d[i] = ctx->noise[i] + sinusoids(ctx->p, i, t);
+        // A sinusoid that is off adds 0.0, as it always has: d keeps its bits.
+        d[i] = ctx->noise[i] + (ctx->on->sinusoids[i] ? sinusoids(ctx->p, i, t) : 0.0);
         // Only when on: the paper's d stays bit for bit what it was.
-        if (gustOn(ctx->p, i)) d[i] += ctx->stepGust[i] + cosGust(ctx->p, i, t);
+        if (ctx->on->gusts[i]) d[i] += ctx->stepGust[i] + cosGust(ctx->p, i, t);
     }
 }
 
@@ -132,7 +178,7 @@ static void rotorCommands(const ModelVariables *p, double Fcmd[N_ROTORS], double
 
 // Delivered thrusts: the lag states (or, without lag, the saturated commands) times eta.
 static void delivered(const StepContext *ctx, const double X[N_STATES], double F[N_ROTORS]) {
-    const int lag = lagOn(ctx->p);
+    const int lag = ctx->on->lag;
     int i;
     for (i = 0; i < N_ROTORS; i++) F[i] = ctx->eta[i] * (lag ? X[N_MOTION + i] : ctx->Fsat[i]);
 }
@@ -141,7 +187,7 @@ static void delivered(const StepContext *ctx, const double X[N_STATES], double F
 static void actuatorInput(const StepContext *ctx, const double X[N_STATES], double ua[N_DOF]) {
     double F[N_ROTORS];
     int i;
-    if (!rotorMode(ctx->p)) {
+    if (!ctx->on->rotors) {
         for (i = 0; i < N_DOF; i++) ua[i] = ctx->p->u[i];
         return;
     }
@@ -149,44 +195,86 @@ static void actuatorInput(const StepContext *ctx, const double X[N_STATES], doub
     rotorUnmix(ctx->p->c_yaw / yawArm(ctx->p), F, ua);
 }
 
-// Everything held over a step that starts at t.
-static void stepContext(const ModelVariables *p, double t, StepContext *ctx) {
+static Airframe airframe(const ModelVariables *p) {
+    const Airframe frame = { p->m, p->l, p->Jx, p->Jy, p->Jz, p->yaw_uses_l };
+    return frame;
+}
+
+static uint64_t gainTag(const GainCache *g) {
+    const uint64_t w[6] = { bitsOf(g->phi), bitsOf(g->theta), bitsOf(g->go[0]), bitsOf(g->go[1]),
+                            bitsOf(g->go[2]), bitsOf(g->go[3]) };
+    return digestWords(w, 6);
+}
+
+// The cache holds g_o at exactly this (phi, theta), and is intact.
+static int gainHeld(const GainCache *g, const double X[N_STATES]) {
+    return bitsOf(X[PHI]) == bitsOf(g->phi) && bitsOf(X[THETA]) == bitsOf(g->theta) && g->tag == gainTag(g);
+}
+
+// g_o at the model's current state, kept for the other evaluations at it.
+// (modelInitialize clears the cache: the parameters behind g_o change only before it.)
+static const GainCache *gainAtState(ModelData *md) {
+    GainCache *g = &md->state.gain;
+    const Airframe frame = airframe(&md->var);
+    if (gainHeld(g, md->state.X)) return g;
+    g->phi = md->state.X[PHI];
+    g->theta = md->state.X[THETA];
+    quadInputGain(&frame, g->phi, g->theta, g->go);
+    g->tag = gainTag(g);
+    return g;
+}
+
+// Everything held over a step that starts at t. The gain cache serves the
+// first RK4 stage only when a value update left it at this very state.
+static void stepContext(ModelData *md, double t, StepContext *ctx) {
+    const ModelVariables *p = &md->var;
     double Fcmd[N_ROTORS];
     int i;
     ctx->p = p;
-    heldNoise(p, t, ctx->noise);
-    for (i = 0; i < N_DOF; i++) ctx->stepGust[i] = stepGust(p, i, t);
+    ctx->on = &md->state.on;
+    ctx->gain = gainHeld(&md->state.gain, md->state.X) ? &md->state.gain : NULL;
+    heldNoise(md, t, ctx->noise);
+    for (i = 0; i < N_DOF; i++) ctx->stepGust[i] = ctx->on->gusts[i] ? stepGust(p, i, t) : 0.0;
     effectiveness(p, t, ctx->eta);
-    if (rotorMode(p)) rotorCommands(p, Fcmd, ctx->Fsat);
+    if (ctx->on->rotors) rotorCommands(p, Fcmd, ctx->Fsat);
     else for (i = 0; i < N_ROTORS; i++) ctx->Fsat[i] = 0.0;
 }
 
-// Accelerations of Eq. (1) at state X with the generalized inputs ua (u, or what the rotors deliver).
+// Accelerations of Eq. (1) at state X with the generalized inputs ua (u, or what the rotors deliver) and g_o at X.
 static void accelerations(const ModelVariables *p, const double X[N_STATES], const double ua[N_DOF],
-                          const double d[N_DOF], double a[N_DOF]) {
-    const Airframe frame = { p->m, p->l, p->Jx, p->Jy, p->Jz, p->yaw_uses_l };
-    double f[N_DOF], go[N_DOF];
+                          const double d[N_DOF], const double go[N_DOF], double a[N_DOF]) {
+    const Airframe frame = airframe(p);
+    double f[N_DOF];
     int i;
     quadDrift(&frame, p->g_grav, X + N_DOF, f);
-    quadInputGain(&frame, X[PHI], X[THETA], go);
     for (i = 0; i < N_DOF; i++) a[i] = f[i] + go[i] * p->b[i] * ua[i] + d[i];
+}
+
+// g_o at X: the step's cached one when X is the state it was taken at (the first stage).
+static void stageGain(const StepContext *ctx, const double X[N_STATES], double go[N_DOF]) {
+    const Airframe frame = airframe(ctx->p);
+    int i;
+    if (ctx->gain && bitsOf(X[PHI]) == bitsOf(ctx->gain->phi) && bitsOf(X[THETA]) == bitsOf(ctx->gain->theta)) {
+        for (i = 0; i < N_DOF; i++) go[i] = ctx->gain->go[i];
+        return;
+    }
+    quadInputGain(&frame, X[PHI], X[THETA], go);
 }
 
 static void derivatives(const void *context, double t, const double *X, double *dX) {
     const StepContext *ctx = (const StepContext *)context;
-    double d[N_DOF], ua[N_DOF];
+    double d[N_DOF], ua[N_DOF], go[N_DOF];
     int i;
     disturbance(ctx, t, d);
     actuatorInput(ctx, X, ua);
+    stageGain(ctx, X, go);
     for (i = 0; i < N_DOF; i++) dX[i] = X[N_DOF + i];
-    accelerations(ctx->p, X, ua, d, dX + N_DOF);
-    // Only called with the lag states when tau_m > 0 (see stateCount).
-    if (lagOn(ctx->p)) {
+    accelerations(ctx->p, X, ua, d, go, dX + N_DOF);
+    // Only called with the lag states when tau_m > 0 (see modelStep).
+    if (ctx->on->lag) {
         for (i = 0; i < N_ROTORS; i++) dX[N_MOTION + i] = (ctx->Fsat[i] - X[N_MOTION + i]) / ctx->p->tau_m;
     }
 }
-
-static int stateCount(const ModelVariables *p) { return lagOn(p) ? N_STATES : N_MOTION; }
 
 static int positive(const Logger *log, const char *name, double value, const char *unit) {
     if (value > 0) return 1;
@@ -276,10 +364,38 @@ fmi2Status modelCheckParameters(const ModelData *md, const Logger *log) {
     return ok ? fmi2OK : fmi2Error;
 }
 
-// The motor lags start in equilibrium with the inputs u at initialisation.
+static int sinusoidOn(const ModelVariables *p, int i) { return p->sin_amp[i][0] != 0 || p->sin_amp[i][1] != 0; }
+
+static int sensorOn(const ModelVariables *p) {
+    int i;
+    for (i = 0; i < N_DOF; i++) if (p->sigma_x[i] > 0 || p->sigma_xdot[i] > 0) return 1;
+    return 0;
+}
+
+static TermFlags termFlags(const ModelVariables *p) {
+    TermFlags on;
+    int i;
+    memset(&on, 0, sizeof on);
+    on.noise = noiseOn(p);
+    for (i = 0; i < N_DOF; i++) {
+        on.sinusoids[i] = sinusoidOn(p, i);
+        on.gusts[i] = gustOn(p, i);
+    }
+    on.sensor = sensorOn(p);
+    on.rotors = rotorMode(p);
+    on.lag = lagOn(p);
+    return on;
+}
+
+// The flags of the terms that are on, from the parameters that are now fixed;
+// the caches start empty. The motor lags start in equilibrium with the inputs u.
 void modelInitialize(ModelData *md) {
     double Fcmd[N_ROTORS];
     int i;
+    md->state.on = termFlags(&md->var);
+    memset(&md->state.disturbance, 0, sizeof md->state.disturbance);
+    memset(&md->state.sensor, 0, sizeof md->state.sensor);
+    memset(&md->state.gain, 0, sizeof md->state.gain);
     for (i = 0; i < N_DOF; i++) {
         md->state.X[i] = md->var.x0[i];
         md->state.X[N_DOF + i] = md->var.xdot0[i];
@@ -287,22 +403,29 @@ void modelInitialize(ModelData *md) {
     rotorCommands(&md->var, Fcmd, md->state.X + N_MOTION);
 }
 
-// Gaussian sensor noise of output channel `channel` (0..3 x, 4..7 xdot), held for T_n.
-static double sensorNoise(const ModelVariables *p, double sigma, int channel, double t) {
-    int64_t k;
-    if (!(sigma > 0)) return 0.0;
-    k = sampleIndex(p, t, p->T_n);
-    return sigma * gaussianSample((uint64_t)(int64_t)p->seed_n, NOISE_STREAM_SENSOR, (uint32_t)channel, (uint64_t)k);
+// The standard normal draws of the sensor noise held at t (channels 0..3 x, 4..7 xdot, held for T_n).
+static const double *sensorDraws(ModelData *md, double t) {
+    const ModelVariables *p = &md->var;
+    uint64_t channels = 0;
+    int i;
+    for (i = 0; i < N_DOF; i++) {
+        if (p->sigma_x[i] > 0) channels |= 1u << i;
+        if (p->sigma_xdot[i] > 0) channels |= 1u << (N_DOF + i);
+    }
+    return heldDraws(&md->state.sensor, p->seed_n, NOISE_STREAM_SENSOR, sampleIndex(p, t, p->T_n), channels);
 }
 
 // Outputs: the true state plus the sensor noise (exactly the state when it is off).
-static void measure(ModelVariables *p, const double X[N_STATES], double t) {
+static void measure(ModelData *md, double t) {
+    ModelVariables *p = &md->var;
+    const double *X = md->state.X;
+    const double *n = md->state.on.sensor ? sensorDraws(md, t) : NULL;
     int i;
     for (i = 0; i < N_DOF; i++) {
         p->x_true[i] = X[i];
         p->xdot_true[i] = X[N_DOF + i];
-        p->x[i] = p->sigma_x[i] > 0 ? X[i] + sensorNoise(p, p->sigma_x[i], i, t) : X[i];
-        p->xdot[i] = p->sigma_xdot[i] > 0 ? X[N_DOF + i] + sensorNoise(p, p->sigma_xdot[i], N_DOF + i, t) : X[N_DOF + i];
+        p->x[i] = p->sigma_x[i] > 0 ? X[i] + p->sigma_x[i] * n[i] : X[i];
+        p->xdot[i] = p->sigma_xdot[i] > 0 ? X[N_DOF + i] + p->sigma_xdot[i] * n[N_DOF + i] : X[N_DOF + i];
     }
 }
 
@@ -312,16 +435,16 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
     double Fsat[N_ROTORS];
     int i;
     (void)log;
-    stepContext(p, md->time, &ctx);
+    stepContext(md, md->time, &ctx);
     disturbance(&ctx, md->time, p->d);
     actuatorInput(&ctx, md->state.X, p->u_act);
-    accelerations(p, md->state.X, p->u_act, p->d, p->xddot);
+    accelerations(p, md->state.X, p->u_act, p->d, gainAtState(md)->go, p->xddot);
     for (i = 0; i < N_ROTORS; i++) p->F_cmd[i] = p->F_rotor[i] = 0.0;
-    if (rotorMode(p)) {
+    if (ctx.on->rotors) {
         rotorCommands(p, p->F_cmd, Fsat);
         delivered(&ctx, md->state.X, p->F_rotor);
     }
-    measure(p, md->state.X, md->time);
+    measure(md, md->time);
     return fmi2OK;
 }
 
@@ -329,10 +452,11 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
     StepContext ctx;
     double X[N_STATES];
     int i;
-    stepContext(&md->var, md->time, &ctx);
+    const int n = md->state.on.lag ? N_STATES : N_MOTION;
+    stepContext(md, md->time, &ctx);
     for (i = 0; i < N_STATES; i++) X[i] = md->state.X[i];
-    rk4Step(derivatives, &ctx, md->time, h, X, stateCount(&md->var));
-    for (i = 0; i < stateCount(&md->var); i++) {
+    rk4Step(derivatives, &ctx, md->time, h, X, n);
+    for (i = 0; i < n; i++) {
         if (!isfinite(X[i])) {
             logDiscard(log, "The integration diverged at t = %.6f s (state %d is %g); the plant stops at t = %.6f s, "
                        "its last valid state.", md->time + h, i + 1, X[i], md->time);
@@ -353,7 +477,13 @@ fmi2Status modelStep(ModelData *md, double h, const Logger *log) {
 }
 
 fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
+    const TermFlags on = termFlags(&md->var);
     int i;
+    // The caches carry their own tags (a stale or corrupt one is recomputed); the flags have none.
+    if (memcmp(&on, &md->state.on, sizeof on) != 0) {
+        logError(log, "The plant's flags of the terms that are on do not match its parameters.");
+        return fmi2Error;
+    }
     for (i = 0; i < N_STATES; i++) {
         if (!isfinite(md->state.X[i])) {
             logError(log, "The plant's state %d is %g: it must be finite.", i + 1, md->state.X[i]);
@@ -377,9 +507,11 @@ static double earlier(const ModelVariables *p, double t, double event, double ne
 }
 
 // Starts and ends of the gusts that are on.
-static double nextGustEvent(const ModelVariables *p, double t, double next) {
+static double nextGustEvent(const ModelData *md, double t, double next) {
+    const ModelVariables *p = &md->var;
     int i;
     for (i = 0; i < N_DOF; i++) {
+        if (!md->state.on.gusts[i]) continue;
         if (p->gust_step_amp[i] != 0 && p->gust_step_duration[i] > 0) {
             next = earlier(p, t, p->gust_step_start[i], next);
             next = earlier(p, t, p->gust_step_start[i] + p->gust_step_duration[i], next);
@@ -395,17 +527,19 @@ static double nextGustEvent(const ModelVariables *p, double t, double next) {
 // Noise samples, the failure and the gusts' kinks: at most one cut of the grid each in (t0, t1].
 double modelEventCount(const ModelData *md, double t0, double t1) {
     const ModelVariables *p = &md->var;
-    double count = noiseOn(p) ? floor((t1 - t0) / p->T_d) + 1.0 : 0.0;
+    const TermFlags *on = &md->state.on;
+    double count = on->noise ? floor((t1 - t0) / p->T_d) + 1.0 : 0.0;
     int i;
-    if (rotorMode(p) && p->fail_rotor > 0) count += 1.0;
-    for (i = 0; i < N_DOF; i++) count += (gustOn(p, i) ? 4.0 : 0.0);
+    if (on->rotors && p->fail_rotor > 0) count += 1.0;
+    for (i = 0; i < N_DOF; i++) count += (on->gusts[i] ? 4.0 : 0.0);
     return count;
 }
 
 double modelNextEventTime(const ModelData *md) {
     const ModelVariables *p = &md->var;
     const double t = md->time;
-    double next = noiseOn(p) ? (double)(noiseIndex(p, t) + 1) * p->T_d : INFINITY;
-    if (rotorMode(p) && p->fail_rotor > 0) next = earlier(p, t, p->t_fail, next);
-    return nextGustEvent(p, t, next);
+    const TermFlags *on = &md->state.on;
+    double next = on->noise ? (double)(noiseIndex(p, t) + 1) * p->T_d : INFINITY;
+    if (on->rotors && p->fail_rotor > 0) next = earlier(p, t, p->t_fail, next);
+    return nextGustEvent(md, t, next);
 }

@@ -28,6 +28,19 @@ static uint64_t hashKey(uint64_t seed, uint32_t stream, uint32_t channel, uint64
     return mix64(h ^ draw);
 }
 
+// One multiply-rotate per word and one finaliser: cheap next to a draw, and
+// any change of one word changes the digest (it guards against stale copies
+// and corrupt images, not against an adversary).
+uint64_t digestWords(const uint64_t *words, int n) {
+    uint64_t h = UINT64_C(0x9E3779B97F4A7C15);
+    int i;
+    for (i = 0; i < n; i++) {
+        h = (h ^ words[i]) * UINT64_C(0xBF58476D1CE4E5B9);
+        h = (h << 29) | (h >> 35);
+    }
+    return mix64(h);
+}
+
 // Uniform on [-1, 1) from the top 53 bits (-1 is harmless: the polar method rejects r2 >= 1).
 static double uniformSymmetric(uint64_t bits) {
     return (double)(bits >> 11) * (2.0 / 9007199254740992.0) - 1.0;

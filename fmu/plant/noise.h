@@ -16,4 +16,8 @@ double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t
 // exact, a series and exactly rounded operations only; no libm log.
 double deterministicLog(double x);
 
+// A 64-bit digest of n words (SplitMix64's finaliser chained): tags what
+// the plant keeps, so that a stale or corrupt copy is told from a valid one.
+uint64_t digestWords(const uint64_t *words, int n);
+
 #endif

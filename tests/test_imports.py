@@ -1,0 +1,50 @@
+"""Commands import only what they use: the CLI module and --help pull in no
+matplotlib, CasADi or Dask (nor fmpy and NumPy for --help), and a run without
+plots pulls in no matplotlib. Each check runs in a fresh interpreter and reads
+its sys.modules."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from cosim_support import ensure_fmus
+
+ROOT = Path(__file__).resolve().parent.parent
+HEAVY = ("matplotlib", "casadi", "dask", "distributed")
+
+
+def loaded_after(code: str) -> set[str]:
+    """Top-level modules in sys.modules after `code` runs in a new interpreter."""
+    probe = code + "\nimport json, sys\nprint(json.dumps(sorted({m.split('.')[0] for m in sys.modules})))"
+    out = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, check=True)
+    return set(json.loads(out.stdout.strip().splitlines()[-1]))
+
+
+def test_import_cosim_cli_pulls_in_no_plotting_symbolic_or_cluster_library() -> None:
+    loaded = loaded_after("import cosim.cli")
+    assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
+
+
+def test_help_pulls_in_no_fmpy_or_numpy() -> None:
+    code = ("import contextlib, io, cosim.cli\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    try:\n        cosim.cli.main(['--help'])\n    except SystemExit:\n        pass")
+    loaded = loaded_after(code)
+    assert not loaded & {"fmpy", "numpy", *HEAVY}, sorted(loaded & {"fmpy", "numpy", *HEAVY})
+
+
+def test_run_without_plots_pulls_in_no_matplotlib(tmp_path: Path) -> None:
+    ensure_fmus()
+    argv = ["run", "scenarios/paper.toml", "--out", str(tmp_path), "--no-plots", "--quiet",
+            "--set", "simulation.stop_time=0.1"]
+    loaded = loaded_after(f"import cosim.cli\nassert cosim.cli.main({json.dumps(argv)}) == 0")
+    assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
+    assert (tmp_path / "metrics.json").is_file()
+
+
+def test_lazy_package_names_resolve() -> None:
+    import cosim
+    assert cosim.Simulator.__name__ == "Simulator" and callable(cosim.compute_metrics)
+    assert set(cosim.__all__) >= {"run_scenario", "Scenario", "read_trajectory"}
