@@ -1,10 +1,14 @@
 """Campaign throughput: the paper scenario N times (N noise seeds) on 1 and on 2 Dask workers.
 
-Prints runs per second on each, the speed-up (goal >= 1.8x with 2 workers on
-2 cores) and the per-run cost against one in-process run done the way `cosim
-run` does it (parse, simulate on a reused Simulator, compute metrics), whose
-goal is within 1.5x. Cluster start-up is reported apart: it is paid once per
-campaign, not per run. A benchmark prints figures; it asserts nothing.
+Prints runs per second on each, the speed-up (goal on an otherwise idle
+machine: >= 1.9x with 2 workers on 2 cores), the share of a run's core time
+spent outside the run itself (goal <= 5 %), and the per-run cost against one
+in-process run done the way `cosim run` does it (parse, simulate on a reused
+Simulator, compute metrics). Next to each figure: the machine's load (the
+load averages and the CPU time other processes took meanwhile,
+machine_load.py), since on a shared machine they decide the figures. Cluster
+start-up is reported apart: it is paid once per campaign, not per run. A
+benchmark prints figures; it asserts nothing.
 
     .venv/bin/python benchmarks/bench_campaign.py [--runs 200] [--baseline 20]
 """
@@ -23,6 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from cosim.campaign import run_campaign  # noqa: E402
+from machine_load import MachineLoad  # noqa: E402
 from cosim.campaign_spec import parse_campaign  # noqa: E402
 from cosim.master import Simulator  # noqa: E402
 from cosim.metrics import compute  # noqa: E402
@@ -49,13 +54,6 @@ def in_process(campaign, n: int) -> float:
     return statistics.mean(times[1:])
 
 
-def busy_seconds() -> float:
-    """CPU seconds the whole machine has been busy (all processes, all cores), from /proc/stat."""
-    fields = [int(x) for x in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
-    idle = fields[3] + fields[4]
-    return (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
-
-
 def on_workers(campaign, workers: int, out: Path):
     result = run_campaign(campaign, out, workers=workers, overwrite=True, progress=False, plots=False)
     assert result.complete and not result.lost, result.note()
@@ -68,32 +66,28 @@ def main() -> None:
     parser.add_argument("--baseline", type=int, default=20, help="in-process runs timed for the baseline")
     args = parser.parse_args()
     campaign = paper_campaign(args.runs)
-    alone = in_process(campaign, args.baseline)
-    print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} (1 min) at the start")
-    print(f"in-process: {alone * 1e3:.1f} ms per run ({args.baseline} runs of the paper scenario, 40 s at 1 ms)")
+    with MachineLoad() as load:
+        alone = in_process(campaign, args.baseline)
+    print(f"machine: {os.cpu_count()} cores")
+    print(f"in-process: {alone * 1e3:.1f} ms per run ({args.baseline} runs of the paper scenario, 40 s at 1 ms); "
+          f"{load}")
     figures = {}
     with tempfile.TemporaryDirectory() as tmp:
         for workers in (1, 2):
-            load = os.getloadavg()[0]   # other processes on the 2 cores skew the figures: shown
-            busy = busy_seconds()
-            r = on_workers(campaign, workers, Path(tmp) / f"w{workers}")
-            others = busy_seconds() - busy - r.table["cpu_time"].sum()   # not the runs' own CPU
-            share = max(0.0, others) / (r.elapsed + r.startup)  # cores' worth, incl. scheduler and client
+            with MachineLoad() as load:
+                r = on_workers(campaign, workers, Path(tmp) / f"w{workers}")
             rate = args.runs / r.elapsed
             figures[workers] = rate
+            core_per_run = workers * r.elapsed / args.runs
+            outside = 1 - r.table["wall_time"].mean() / core_per_run
             print(f"{workers} worker{'s' if workers > 1 else ' '}: {args.runs} runs in {r.elapsed:.1f} s = "
-                  f"{rate:.2f} runs/s; per run {workers * r.elapsed / args.runs * 1e3:.1f} ms of a core "
-                  f"= {workers * r.elapsed / args.runs / alone:.2f}x in-process "
+                  f"{rate:.2f} runs/s; per run {core_per_run * 1e3:.1f} ms of a core "
+                  f"= {core_per_run / alone:.2f}x in-process, {outside * 100:.1f} % of it outside the run "
                   f"(worker-side {r.table['wall_time'].mean() * 1e3:.1f} ms wall, "
-                  f"{r.table['cpu_time'].mean() * 1e3:.1f} ms CPU); cluster start {r.startup:.1f} s; "
-                  f"load average before {load:.2f}; besides the runs, {share:.2f} cores were busy "
-                  f"(scheduler, client, other processes)")
+                  f"{r.table['cpu_time'].mean() * 1e3:.1f} ms CPU); cluster start {r.startup:.1f} s; {load}")
     speedup = figures[2] / figures[1]
-    # Were the two cores free, 2 workers would run at 2 / (per-run CPU) : the CPU-bound ceiling.
-    per_run = 1 / figures[1] / alone
-    print(f"speed-up 2 vs 1 worker: {speedup:.2f}x (goal >= 1.8x: {'met' if speedup >= 1.8 else 'NOT met'})")
-    print(f"per-run cost on 1 worker vs in-process: {per_run:.2f}x (goal <= 1.5x: "
-          f"{'met' if per_run <= 1.5 else 'NOT met'})")
+    print(f"speed-up 2 vs 1 worker: {speedup:.2f}x (goal >= 1.9x on an otherwise idle machine: "
+          f"{'met' if speedup >= 1.9 else 'NOT met'})")
 
 
 if __name__ == "__main__":

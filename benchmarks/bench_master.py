@@ -13,7 +13,6 @@ Prints the best wall time of each and the ratios; goal: (a) >= 4x faster than (b
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 import tempfile
 import time
@@ -24,6 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
+from closed_loop_c import build_fmu_loop, seconds, write_config  # noqa: E402
 from cosim.master import Simulator  # noqa: E402
 from cosim.run import load_scenario  # noqa: E402
 from cosim.scenario import Scenario  # noqa: E402
@@ -76,31 +76,8 @@ def fmpy_loop(sim: Simulator, scenario: Scenario) -> None:
 
 
 def c_loop(sim: Simulator, scenario: Scenario, work: Path) -> float:
-    import fmpy
-    exe = work / "closed_loop_bench"
-    subprocess.run(["cc", "-std=c11", "-O2", "-I", str(Path(fmpy.__file__).parent / "c-code"),
-                    str(ROOT / "benchmarks" / "closed_loop_bench.c"), "-o", str(exe), "-ldl"], check=True)
-    loop = sim.loop
-    vr_p = {n: v.vr for n, v in sim.plant.variables.items()}
-    vr_c = {n: v.vr for n, v in sim.controller.variables.items()}
-    lines = [f"{sim.plant.library_path} {sim.plant.model_description.guid}",
-             f"{sim.controller.library_path} {sim.controller.model_description.guid}",
-             f"{scenario.steps} {scenario.step!r} {len(loop.plant_names)} {len(loop.controller_names)}",
-             " ".join(str(vr_p[n]) for n in loop.plant_names[:8]),
-             " ".join(str(vr_c[n]) for n in loop.plant_names[:8]),
-             " ".join(str(vr_p[f"u[{i}]"]) for i in range(1, 5)),
-             " ".join(str(vr_p[n]) for n in loop.plant_names),
-             " ".join(str(vr_c[n]) for n in loop.controller_names)]
-    for prefix, params, vrs, fmu in (("p", scenario.plant, vr_p, sim.plant), ("c", scenario.controller, vr_c, sim.controller)):
-        for name, value in params.items():
-            kind = fmu.variables[name].type
-            if kind == "Boolean":
-                raise SystemExit(f"the C benchmark does not set Booleans ({name})")
-            lines.append(f"{prefix}{'int' if kind == 'Integer' else 'real'} {vrs[name]} {value!r}")
-    config = work / "config.txt"
-    config.write_text("\n".join(lines) + "\n")
-    out = subprocess.run([str(exe), str(config)], capture_output=True, text=True, check=True).stdout
-    return float(out.split()[1])
+    exe = build_fmu_loop(work)
+    return seconds(exe, write_config(sim, scenario, work / "config.txt"))
 
 
 def main() -> int:

@@ -94,13 +94,10 @@ static uint64_t drawsTag(const HeldDraws *h, uint64_t seed, uint32_t stream) {
 // is a pure function of its key, so a kept one has the bits of a new one.
 static const double *heldDraws(HeldDraws *h, int32_t seed, uint32_t stream, int64_t k, uint64_t channels) {
     const uint64_t key = (uint64_t)(int64_t)seed;
-    int c;
     if (h->index == k && h->channels == channels && h->tag == drawsTag(h, key, stream)) return h->draw;
     h->index = k;
     h->channels = channels;
-    for (c = 0; c < N_SENSED; c++) {
-        h->draw[c] = (channels >> c & 1u) ? gaussianSample(key, stream, (uint32_t)c, (uint64_t)k) : 0.0;
-    }
+    gaussianSamples(key, stream, (uint64_t)k, channels, N_SENSED, h->draw);
     h->tag = drawsTag(h, key, stream);
     return h->draw;
 }

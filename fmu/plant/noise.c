@@ -1,5 +1,6 @@
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "noise.h"
 
@@ -21,12 +22,16 @@ static uint64_t mix64(uint64_t z) {
     return z ^ (z >> 31);
 }
 
-static uint64_t hashKey(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index, uint32_t draw) {
-    uint64_t h = mix64(seed + UINT64_C(0x9E3779B97F4A7C15));
-    h = mix64(h ^ (((uint64_t)stream << 32) | channel));
-    h = mix64(h ^ index);
-    return mix64(h ^ draw);
+// A draw's bits are mix64(mix64(mix64(mix64(seed + C) ^ (stream, channel)) ^ index) ^ draw):
+// the seed's part is shared by every sample and the sample's part by its
+// draws, so each is computed once (the same integer operations: the same bits).
+static uint64_t seedKey(uint64_t seed) { return mix64(seed + UINT64_C(0x9E3779B97F4A7C15)); }
+
+static uint64_t sampleKey(uint64_t seedPart, uint32_t stream, uint32_t channel, uint64_t index) {
+    return mix64(mix64(seedPart ^ (((uint64_t)stream << 32) | channel)) ^ index);
 }
+
+static uint64_t drawBits(uint64_t samplePart, uint32_t draw) { return mix64(samplePart ^ draw); }
 
 // One multiply-rotate per word and one finaliser: cheap next to a draw, and
 // any change of one word changes the digest (it guards against stale copies
@@ -46,11 +51,24 @@ static double uniformSymmetric(uint64_t bits) {
     return (double)(bits >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
+// frexp(x, e) (exact, as frexp is) from the bits of a positive normal x, without a libm call.
+static double split(double x, int *e) {
+    uint64_t b;
+    int biased;
+    memcpy(&b, &x, sizeof b);
+    biased = (int)((b >> 52) & 0x7FFu);
+    if (b >> 63 || biased == 0 || biased == 0x7FF) return frexp(x, e);   // zero, subnormal, negative, inf, nan
+    *e = biased - 1022;
+    b = (b & UINT64_C(0x800FFFFFFFFFFFFF)) | (UINT64_C(1022) << 52);
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
 double deterministicLog(double x) {
     static const double LN2_HI = 6.93147180369123816490e-01;
     static const double LN2_LO = 1.90821492927058770002e-10;
     int e;
-    double m = frexp(x, &e), s, s2, term, sum;
+    double m = split(x, &e), s, s2, term, sum;
     int k;
     if (m < 0.70710678118654752440) {
         m *= 2.0;
@@ -69,12 +87,22 @@ double deterministicLog(double x) {
 }
 
 // Marsaglia's polar method; each rejected pair draws the next pair of the same key.
-double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index) {
+static double polar(uint64_t samplePart) {
     uint32_t draw;
     for (draw = 0;; draw += 2) {
-        double a = uniformSymmetric(hashKey(seed, stream, channel, index, draw));
-        double b = uniformSymmetric(hashKey(seed, stream, channel, index, draw + 1));
+        double a = uniformSymmetric(drawBits(samplePart, draw));
+        double b = uniformSymmetric(drawBits(samplePart, draw + 1));
         double r2 = a * a + b * b;
         if (r2 > 0.0 && r2 < 1.0) return a * sqrt(-2.0 * deterministicLog(r2) / r2);
     }
+}
+
+double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index) {
+    return polar(sampleKey(seedKey(seed), stream, channel, index));
+}
+
+void gaussianSamples(uint64_t seed, uint32_t stream, uint64_t index, uint64_t channels, int n, double out[]) {
+    const uint64_t seedPart = seedKey(seed);
+    int c;
+    for (c = 0; c < n; c++) out[c] = (channels >> c & 1u) ? polar(sampleKey(seedPart, stream, (uint32_t)c, index)) : 0.0;
 }

@@ -12,6 +12,10 @@
 // Standard normal sample number `index` of channel `channel` of stream `stream`.
 double gaussianSample(uint64_t seed, uint32_t stream, uint32_t channel, uint64_t index);
 
+// gaussianSample(seed, stream, c, index) for channels c = 0..n-1 whose bit is set in
+// `channels` (0.0 for the others), the seed's part of the hash computed once.
+void gaussianSamples(uint64_t seed, uint32_t stream, uint64_t index, uint64_t channels, int n, double out[]);
+
 // Natural logarithm of x in (0, 1] (the polar method's r2) from frexp, which is
 // exact, a series and exactly rounded operations only; no libm log.
 double deterministicLog(double x);
