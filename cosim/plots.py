@@ -17,6 +17,7 @@ INPUT_LABELS = tuple(f"u_{c}, input to {CHANNEL_LABELS[c]} ({INPUT_UNIT})" for c
 ROTOR_LABELS = ("rotor 1, front (N)", "rotor 2, left (N)", "rotor 3, back (N)", "rotor 4, right (N)")
 
 
+MARGINS = dict(left=0.085, right=0.985, bottom=0.08, top=0.92, wspace=0.26, hspace=0.1)
 MAX_POINTS = 4000   # per drawn line: a figure is about 1,000 pixels wide
 
 
@@ -58,7 +59,9 @@ def _finish(fig, axes, result: RunResult, title: str, path: Path) -> Path:
         ax.set_xlabel("time (s)")
     status = "" if result.status == "OK" else f"  [{result.status} at t = {result.end_time:.3f} s]"
     fig.suptitle(f"{title}: {result.scenario.name}{status}")
-    fig.tight_layout()
+    # Fixed margins that fit the labels of a 10 x 6.5 in 2 x 2 grid: tight_layout draws every
+    # tick label once more only to measure it (a third of a figure's time).
+    fig.subplots_adjust(**MARGINS)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path

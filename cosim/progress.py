@@ -12,9 +12,10 @@ import sys
 import time
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, TextIO
+from typing import TYPE_CHECKING, Iterator, TextIO
 
-from tqdm import tqdm
+if TYPE_CHECKING:
+    from tqdm import tqdm
 
 SHOW_AFTER = 1.0   # s of expected wall time
 BAR_FORMAT = "{desc}: {n:.1f} of {total:.1f} s simulated |{bar}| {elapsed} elapsed, {remaining} left"
@@ -35,6 +36,7 @@ class RunProgress:
             elapsed = time.perf_counter() - self.started
             if k == 0 or elapsed * n / k <= SHOW_AFTER:
                 return
+            from tqdm import tqdm   # only once a bar is shown: a quiet or short run does not import it
             # updates come once per block of steps (tens of ms): each is drawn
             self.bar = tqdm(total=self.duration, desc=self.name, bar_format=BAR_FORMAT, file=self.stream,
                             initial=done, dynamic_ncols=True, mininterval=0.0, miniters=1)

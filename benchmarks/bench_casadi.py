@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""What a user would write instead: the paper's noise-free closed loop as one
+CasADi function (casadi mapaccum of one 1 ms step over all steps), generated
+as C and compiled at -O2, against our FMUs (the C loop over them, every
+output and local recorded, closed_loop_bench.c) and the floor (floor/floor.c).
+
+One step, as the FMUs compute it: the controller's u from the held x, xdot
+at t_k (Remark 4's integral form, reference (39)), the plant's RK4 over the
+step with u held, the controller's integral advanced by the left rectangle
+rule. CasADi's function records its 12 states per step; ours record 85
+columns. The trajectories agree to rounding (printed).
+
+    python benchmarks/bench_casadi.py [--repeat 5] [--no-callgrind]
+
+Prints us per step (wall, best of N) and instructions per step (callgrind) of
+each, our per-step cost against CasADi's (goal <= 1.0x), and the load.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from closed_loop_c import PROGRAM_FLAGS, build_floor, build_fmu_loop, read_record, seconds, write_config  # noqa: E402
+from cosim.master import Simulator  # noqa: E402
+from cosim.run import load_scenario  # noqa: E402
+from machine_load import MachineLoad  # noqa: E402
+
+DRIVER = r"""
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "closed_loop.h"
+
+// The generated function over every step (callgrind collects this function).
+__attribute__((noinline)) int casadiLoop(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w);
+int casadiLoop(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w) {
+    return closed_loop(arg, res, iw, w, 0);
+}
+
+int main(int argc, char **argv) {
+    casadi_int n_arg, n_res, n_iw, n_w;
+    const casadi_real **arg;
+    casadi_real **res, *w, *t, *traj, x0[12];
+    casadi_int *iw;
+    long k, n = atol(argv[1]);
+    struct timespec t0, t1;
+    FILE *in = fopen(argv[2], "rb");
+    if (!in || fread(x0, sizeof(double), 12, in) != 12) return 3;
+    fclose(in);
+    closed_loop_work(&n_arg, &n_res, &n_iw, &n_w);
+    arg = malloc(sizeof *arg * (size_t)n_arg); res = malloc(sizeof *res * (size_t)n_res);
+    iw = malloc(sizeof *iw * (size_t)(n_iw + 1)); w = malloc(sizeof *w * (size_t)(n_w + 1));
+    t = malloc(sizeof *t * (size_t)n); traj = malloc(sizeof *traj * 12 * (size_t)n);
+    for (k = 0; k < n; k++) t[k] = (double)k * atof(argv[3]);
+    arg[0] = x0; arg[1] = t; res[0] = traj;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (casadiLoop(arg, res, iw, w)) return 4;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    printf("seconds %.6f\n", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+    if (argc > 4) { FILE *out = fopen(argv[4], "wb"); fwrite(traj, sizeof(double), 12 * (size_t)n, out); fclose(out); }
+    return 0;
+}
+"""
+
+
+def vec(params: dict, name: str) -> list[float]:
+    return [float(params[f"{name}[{i}]"]) for i in range(1, 5)]
+
+
+def closed_loop_step(plant: dict, ctrl: dict, h: float):
+    """One communication step as a CasADi Function: (X = [x, xdot, I], t) -> X at t + h."""
+    import casadi as ca
+    X, t = ca.SX.sym("X", 12), ca.SX.sym("t")
+    x, xdot, integral = X[0:4], X[4:8], X[8:12]
+    amp, omega, phase = vec(ctrl, "ref_amp"), vec(ctrl, "ref_omega"), vec(ctrl, "ref_phase")
+    offset, rate = vec(ctrl, "ref_offset"), vec(ctrl, "ref_rate")
+    xd = ca.vertcat(*[offset[i] + rate[i] * t + amp[i] * ca.sin(omega[i] * t + phase[i]) for i in range(4)])
+    xd_dot = ca.vertcat(*[rate[i] + amp[i] * omega[i] * ca.cos(omega[i] * t + phase[i]) for i in range(4)])
+    alpha1, alpha2, k1, beta = (np.array(vec(ctrl, n)) for n in ("alpha1", "alpha2", "k1", "beta"))
+    e2 = xdot - xd_dot + alpha1 * (x - xd)
+
+    def gain(p: dict, phi, theta):
+        yaw = p["l"] if p["yaw_uses_l"] else 1.0
+        return ca.vertcat(ca.cos(theta) * ca.cos(phi) / p["m"], p["l"] / p["Jx"], p["l"] / p["Jy"], yaw / p["Jz"])
+
+    v = np.array(vec(ctrl, "v0")) - (k1 + 1) * (e2 - E2_0) - integral
+    u = v / gain(ctrl, x[1], x[2])
+    b = np.array(vec(plant, "b"))
+
+    def f(state):
+        q, qd = state[0:4], state[4:8]
+        drift = ca.vertcat(-plant["g_grav"], qd[2] * qd[3] * (plant["Jy"] - plant["Jz"]) / plant["Jx"],
+                           qd[1] * qd[3] * (plant["Jz"] - plant["Jx"]) / plant["Jy"],
+                           qd[2] * qd[1] * (plant["Jx"] - plant["Jy"]) / plant["Jz"])
+        return ca.vertcat(qd, drift + gain(plant, q[1], q[2]) * b * u)
+
+    s = X[0:8]
+    k_1 = f(s); k_2 = f(s + 0.5 * h * k_1); k_3 = f(s + 0.5 * h * k_2); k_4 = f(s + h * k_3)
+    s_next = s + h / 6.0 * (k_1 + 2 * k_2 + 2 * k_3 + k_4)
+    i_next = integral + h * ((k1 + 1) * alpha2 * e2 + beta * ca.sign(e2))
+    return ca.Function("step", [X, t], [ca.vertcat(s_next, i_next)])
+
+
+E2_0 = np.zeros(4)
+
+
+def build_casadi(plant: dict, ctrl: dict, h: float, n: int, x0: np.ndarray, work: Path) -> Path:
+    """The generated C of step.mapaccum(n), compiled at -O2 with a timing driver."""
+    global E2_0
+    xd0 = np.array(vec(ctrl, "ref_offset")) + np.array(vec(ctrl, "ref_amp")) * np.sin(vec(ctrl, "ref_phase"))
+    xd_dot0 = np.array(vec(ctrl, "ref_rate")) + np.array(vec(ctrl, "ref_amp")) * np.array(vec(ctrl, "ref_omega")) * \
+        np.cos(vec(ctrl, "ref_phase"))
+    E2_0 = x0[4:8] - xd_dot0 + np.array(vec(ctrl, "alpha1")) * (x0[0:4] - xd0)
+    loop = closed_loop_step(plant, ctrl, h).mapaccum("closed_loop", n)
+    cwd = os.getcwd()
+    os.chdir(work)   # CasADi writes into the current folder
+    try:
+        loop.generate("closed_loop.c", {"with_header": True})
+    finally:
+        os.chdir(cwd)
+    (work / "driver.c").write_text(DRIVER)
+    exe = work / "casadi_loop"
+    subprocess.run(["cc", "-std=c11", "-O2", "-ffp-contract=off", "-I", str(work), str(work / "driver.c"),
+                    str(work / "closed_loop.c"), "-lm", "-o", str(exe)], check=True)
+    return exe
+
+
+def casadi_seconds(exe: Path, n: int, h: float, work: Path) -> float:
+    out = subprocess.run([str(exe), str(n), str(work / "x0.bin"), repr(h)], capture_output=True, text=True, check=True)
+    return float(out.stdout.split()[1])
+
+
+def instructions(args: list[str], function: str, out: Path) -> int:
+    subprocess.run(["valgrind", "--tool=callgrind", f"--toggle-collect={function}", f"--callgrind-out-file={out}",
+                    *args], check=True, capture_output=True)
+    return int(re.search(r"^summary:\s+(\d+)", out.read_text(), re.M).group(1))
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--callgrind-steps", type=int, default=4000)
+    parser.add_argument("--no-callgrind", action="store_true")
+    args = parser.parse_args()
+    scenario = load_scenario(ROOT / "scenarios" / "paper-noise-free.toml")
+    n, h = scenario.steps, scenario.step
+    with Simulator() as sim, tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        result = sim.run(scenario)
+        plant, ctrl = result.parameters["plant"], result.parameters["controller"]
+        x0 = np.array([result.column(f"plant.x[{i}]")[0] for i in range(1, 5)] +
+                      [result.column(f"plant.xdot[{i}]")[0] for i in range(1, 5)] + [0.0] * 4)
+        x0.astype("<f8").tofile(work / "x0.bin")
+        casadi_exe = build_casadi(plant, ctrl, h, n, x0, work)
+        config = write_config(sim, scenario, work / "config.txt")
+        programs = {"FMU": build_fmu_loop(work), "floor": build_floor(work)}
+        wall = {}
+        with MachineLoad() as load:
+            wall["CasADi"] = min(casadi_seconds(casadi_exe, n, h, work) for _ in range(args.repeat)) / n
+        print(f"paper-noise-free, {n} steps of {h * 1e3:g} ms; wall: best of {args.repeat}")
+        print(f"  CasADi mapaccum, generated C at -O2  {wall['CasADi'] * 1e6:7.3f} us/step  [{load}]")
+        for name, exe in programs.items():
+            with MachineLoad() as load:
+                wall[name] = min(seconds(exe, config) for _ in range(args.repeat)) / n
+            print(f"  {name:5s} (85 columns recorded)          {wall[name] * 1e6:7.3f} us/step  [{load}]")
+        ratio = wall["FMU"] / wall["CasADi"]
+        print(f"  FMU/CasADi wall {ratio:.2f}x (goal <= 1.0x: {'met' if ratio <= 1.0 else 'NOT met'}); "
+              f"floor/CasADi {wall['floor'] / wall['CasADi']:.2f}x")
+        subprocess.run([str(casadi_exe), str(n), str(work / "x0.bin"), repr(h), str(work / "traj.bin")], check=True,
+                       capture_output=True)
+        traj = np.fromfile(work / "traj.bin", dtype="<f8").reshape(n, 12)
+        ours = np.column_stack([result.column(f"plant.x[{i}]") for i in range(1, 5)])[1:]
+        print(f"  max |x_CasADi - x_FMU| over the run: {np.abs(traj[:, 0:4] - ours).max():.2e} (same math, "
+              f"another order of operations)")
+        if args.no_callgrind or shutil.which("valgrind") is None:
+            return 0
+        steps = min(n, args.callgrind_steps)
+        short_exe = build_casadi(plant, ctrl, h, steps, x0, work)
+        ir = {"CasADi": instructions([str(short_exe), str(steps), str(work / "x0.bin"), repr(h)], "casadiLoop",
+                                     work / "cg.casadi") / steps}
+        short = write_config(sim, scenario, work / "short.txt", steps)
+        for name, exe in programs.items():
+            ir[name] = instructions([str(exe), str(short)], {"FMU": "fmuLoop", "floor": "floorLoop"}[name],
+                                    work / f"cg.{name}") / (steps + 1)
+        print(f"  instructions per step (callgrind, {steps} steps): " +
+              ", ".join(f"{k} {v:.0f}" for k, v in ir.items()) +
+              f"; FMU/CasADi {ir['FMU'] / ir['CasADi']:.2f}x")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
