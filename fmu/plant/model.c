@@ -29,6 +29,7 @@ typedef struct {
     const TermFlags *on;        // the terms that are on (set at initialisation)
     const GainCache *gain;      // g_o at the step's start state, or NULL
     double noise[N_DOF];        // the held Gaussian sample of this step
+    double dHeld[N_DOF];        // d over the whole step when no term varies within it (on->dVaries = 0)
     double stepGust[N_DOF];     // the step gusts active over this step
     double eta[N_ROTORS];       // effectiveness over this step (after a failure)
     double Fsat[N_ROTORS];      // the saturated rotor commands (u is held)
@@ -151,6 +152,10 @@ static int gustOn(const ModelVariables *p, int i) {
 
 static void disturbance(const StepContext *ctx, double t, double d[N_DOF]) {
     int i;
+    if (!ctx->on->dVaries) {
+        for (i = 0; i < N_DOF; i++) d[i] = ctx->dHeld[i];
+        return;
+    }
     for (i = 0; i < N_DOF; i++) {
         // A sinusoid that is off adds 0.0, as it always has: d keeps its bits.
         d[i] = ctx->noise[i] + (ctx->on->sinusoids[i] ? sinusoids(ctx->p, i, t) : 0.0);
@@ -231,7 +236,10 @@ static void stepContext(ModelData *md, double t, StepContext *ctx) {
     ctx->on = &md->state.on;
     ctx->gain = gainHeld(&md->state.gain, md->state.X) ? &md->state.gain : NULL;
     heldNoise(md, t, ctx->noise);
-    for (i = 0; i < N_DOF; i++) ctx->stepGust[i] = ctx->on->gusts[i] ? stepGust(p, i, t) : 0.0;
+    for (i = 0; i < N_DOF; i++) {
+        ctx->stepGust[i] = ctx->on->gusts[i] ? stepGust(p, i, t) : 0.0;
+        ctx->dHeld[i] = ctx->noise[i] + 0.0;   // what disturbance() computes with every term off: the same bits
+    }
     effectiveness(p, t, ctx->eta);
     if (ctx->on->rotors) rotorCommands(p, Fcmd, ctx->Fsat);
     else for (i = 0; i < N_ROTORS; i++) ctx->Fsat[i] = 0.0;
@@ -377,6 +385,7 @@ static TermFlags termFlags(const ModelVariables *p) {
     for (i = 0; i < N_DOF; i++) {
         on.sinusoids[i] = sinusoidOn(p, i);
         on.gusts[i] = gustOn(p, i);
+        if (on.sinusoids[i] || on.gusts[i]) on.dVaries = 1;
     }
     on.sensor = sensorOn(p);
     on.rotors = rotorMode(p);

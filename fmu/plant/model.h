@@ -18,6 +18,7 @@ typedef struct {
     int32_t noise;                // some sigma_d[i] > 0
     int32_t sinusoids[N_DOF];     // channel i has a sinusoid of non-zero amplitude
     int32_t gusts[N_DOF];         // channel i has a step or 1-cos gust
+    int32_t dVaries;              // some sinusoid or gust is on: d changes within a step
     int32_t sensor;               // some sigma_x[i] or sigma_xdot[i] > 0
     int32_t rotors;               // actuator = 1
     int32_t lag;                  // rotors with tau_m > 0: the lag states are integrated
