@@ -37,6 +37,7 @@ from tqdm import tqdm
 from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
 from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
 from .campaign_tasks import Task, columns, execute
+from . import interrupt
 from .fmu import DEFAULT_FMU_DIR
 from .scenario import ScenarioError, apply_overrides, parse
 
@@ -186,11 +187,14 @@ def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int =
     tests); a KeyboardInterrupt there or from Ctrl-C stops the campaign and keeps what finished."""
     out_dir = Path(out_dir) if out_dir else Path("results") / "campaigns" / campaign.name
     if check:
-        validate(campaign, fmu_dir)
+        with interrupt.raising():   # Ctrl-C (cosim.interrupt.deferred) stops the checks at once
+            validate(campaign, fmu_dir)
     done = prepare_output(campaign, out_dir, resume, overwrite)
     pending = [t for t in tasks(campaign, fmu_dir) if t.run_id not in done]
     result = CampaignResult(campaign, pd.DataFrame(), out_dir, skipped=len(campaign.runs) - len(pending))
     with _cluster(workers, scheduler, connect_timeout, result) if pending else nullcontext() as client:
+        if interrupt.requested():   # Ctrl-C while the cluster started: the output stays as it was
+            raise KeyboardInterrupt
         writer = start_output(campaign, out_dir, resume, overwrite)
         try:
             if pending:
@@ -218,7 +222,7 @@ def _execute(client: Any, pending: list[Task], retries: int, writer: RowWriter, 
         ids = {f.key: t.run_id for f, t in zip(futures, pending)}
         total = result.skipped + len(pending)
         with tqdm(total=total, initial=result.skipped, unit="run", disable=not progress,
-                  desc=result.campaign.name) as bar:
+                  desc=result.campaign.name) as bar, interrupt.raising():
             for future in as_completed(futures):
                 try:
                     row = future.result()

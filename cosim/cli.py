@@ -5,10 +5,10 @@ import argparse
 import sys
 from pathlib import Path
 
-from .fmu import FMUError
-from .scenario import ScenarioError
-
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+from . import interrupt
+from .errors import (EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, WriteError, blame_override,
+                     describe, show_traceback)
+from .outdir import check_writable
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -16,10 +16,18 @@ def _run(args: argparse.Namespace) -> int:
     from .run import run_scenario
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("results") / path.stem
-    output = run_scenario(path, out, args.set, progress=not args.quiet, plots=not args.no_plots)
+    check_writable(out)
+    try:
+        with interrupt.deferred():   # Ctrl-C stops the run at its next chunk; what was computed is written
+            output = run_scenario(path, out, args.set, progress=not args.quiet, plots=not args.no_plots)
+    except OSError as error:
+        raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run's results could not "
+                         f"all be written to {out}/") from None
     print(table(output.metrics))
     written = "trajectory.csv, metrics.json" + ("" if args.no_plots else ", errors.png, inputs.png")
     print(f"wrote {written} to {out}/")
+    if output.result.status == interrupt.INTERRUPTED:
+        return EXIT_INTERRUPTED
     return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
 
 
@@ -28,8 +36,9 @@ def _verify(args: argparse.Namespace) -> int:
     from .verify import table, verify_scenario, write_json
     path = Path(args.scenario)
     scenario = load_scenario(path, args.set)
-    verification = verify_scenario(scenario)
     out = Path(args.out) if args.out else Path("results") / path.stem
+    check_writable(out)   # before the simulation and CasADi's minutes, not after
+    verification = verify_scenario(scenario)
     write_json(verification, out / "verify.json")
     print(table(verification))
     print(f"wrote verify.json to {out}/")
@@ -43,12 +52,18 @@ def _campaign(args: argparse.Namespace) -> int:
     if args.resume and args.overwrite:
         raise CampaignError("--resume and --overwrite contradict each other: pass one of them")
     campaign = load_campaign(args.campaign, args.set)
-    result = run_campaign(campaign, Path(args.out) if args.out else None, workers=args.workers,
-                          scheduler=args.scheduler, resume=args.resume, overwrite=args.overwrite,
-                          progress=not args.quiet, plots=not args.no_plots)
+    out = Path(args.out) if args.out else Path("results") / "campaigns" / campaign.name
+    check_writable(out)
+    # Ctrl-C: no new runs, the finished ones are kept; a second one stops at once. Only this process
+    # hears it: the local cluster's workers ignore it (a terminal sends it to the whole process group).
+    with interrupt.deferred(), interrupt.ignored_by_workers():
+        result = run_campaign(campaign, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+                              overwrite=args.overwrite, progress=not args.quiet, plots=not args.no_plots)
     print(summary(campaign, result.table))
     print(f"{result.note()}; wrote runs.csv, runs.parquet, summary.txt"
           f"{'' if args.no_plots else ' and plots'} to {result.out_dir}/")
+    if result.interrupted:
+        return EXIT_INTERRUPTED
     return EXIT_OK if result.ok else EXIT_FAILED
 
 
@@ -57,7 +72,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="python -m cosim",
         description="Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs "
                     "(Ton and MacKunis, CDC 2012) on fmpy. Build the FMUs first: python build.py.",
-        epilog="Exit status: 0 success, 1 the run failed or a check did not hold, 2 bad input.")
+        epilog="Exit status: 0 success, 1 the run failed, a check did not hold or results could not be written, "
+               "2 bad input (nothing runs), 3 a bug in cosim, 130 interrupted (Ctrl-C; what was computed is written).")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = sub.add_parser("run", help="run one scenario: trajectory.csv, metrics.json, errors.png, inputs.png",
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
@@ -106,9 +122,13 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
-    except (ScenarioError, FileNotFoundError) as error:
-        print(f"error: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except FMUError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return EXIT_FAILED
+    except Exception as error:   # noqa: BLE001 - every failure is one line and an exit status (cosim.errors)
+        if show_traceback():
+            raise
+        code, line = describe(blame_override(error, getattr(args, "scenario", ""), args.set))
+    except KeyboardInterrupt as error:
+        code, line = describe(error)
+        if args.command == "campaign":
+            line += ": the runs that finished are in runs.csv; --resume completes the campaign"
+    print(f"{'error: ' if code != EXIT_INTERRUPTED else ''}{line}", file=sys.stderr)
+    return code
