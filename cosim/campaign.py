@@ -24,7 +24,6 @@ holds no run (only its header) counts as absent.
 from __future__ import annotations
 
 import time
-import tomllib
 import uuid
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
@@ -39,7 +38,7 @@ from .campaign_table import RowWriter, final_table, read_rows, summary, write_fi
 from .campaign_tasks import Task, columns, execute
 from . import interrupt
 from .fmu import DEFAULT_FMU_DIR
-from .scenario import ScenarioError, apply_overrides, parse
+from .scenario import ScenarioError, apply_overrides, check_metrics_window, parse, read_toml
 
 RowCallback = Callable[[dict[str, Any]], None]
 
@@ -94,7 +93,9 @@ def validate(campaign: Campaign, fmu_dir: Path | None = None) -> None:
             overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
             source = str(campaign.base)
             try:
-                sim.prepare(parse(apply_overrides(base_data, overrides), source, sim.fmus))
+                scenario = parse(apply_overrides(base_data, overrides), source, sim.fmus)
+                check_metrics_window(scenario)
+                sim.prepare(scenario)
             except ScenarioError as error:
                 said = str(error).removeprefix(f"{source}: ").removeprefix("--set ")
                 raise CampaignError(f"{campaign.source}: {where} \"{key}\" = {toml_value(value)}: {said}") from None
@@ -102,9 +103,9 @@ def validate(campaign: Campaign, fmu_dir: Path | None = None) -> None:
 
 def _base_data(campaign: Campaign) -> dict[str, Any]:
     try:
-        return tomllib.loads(campaign.base.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as error:
-        raise CampaignError(f"{campaign.source}: base: {campaign.base}: not valid TOML: {error}") from None
+        return read_toml(campaign.base, "scenario")
+    except ScenarioError as error:
+        raise CampaignError(f"{campaign.source}: base: {error}") from None
 
 
 def tasks(campaign: Campaign, fmu_dir: Path | None = None) -> list[Task]:

@@ -37,13 +37,15 @@ from typing import Any
 
 import numpy as np
 
-from .scenario import ScenarioError, read_toml
+from .scenario import ScenarioError, _allowed, read_toml
 
 CAMPAIGN_KEYS = {"name", "description", "base", "set", "grid", "random"}
 RANDOM_KEYS = {"seed", "samples", "parameters"}
 SECTIONS = ("plant", "controller", "simulation", "metrics")
 GRID_SPECS = {"linspace", "integers", "values"}
 RANDOM_SPECS = {"uniform", "normal", "integers", "choice"}
+MAX_RUNS = 100_000                        # counted before anything is expanded (expanding 100,000 takes ~1 s)
+INT64 = (-2**63, 2**63 - 1)               # numpy's integers draw int64
 
 
 class CampaignError(ScenarioError):
@@ -133,7 +135,17 @@ def _number(source: Path, where: str, x: Any, integer: bool = False) -> float | 
     if isinstance(x, bool) or not isinstance(x, int if integer else (int, float)) or \
             (isinstance(x, float) and not math.isfinite(x)):
         _fail(source, where, f"must be {'an integer' if integer else 'a finite number'}, not {x!r}")
+    if integer and not INT64[0] <= x <= INT64[1]:
+        _fail(source, where, f"{x} is outside the 64-bit integers [{INT64[0]}, {INT64[1]}]")
     return x
+
+
+def _count(source: Path, where: str, count: int) -> int:
+    """A number of runs, refused before anything is expanded when it is more than MAX_RUNS."""
+    if count > MAX_RUNS:
+        _fail(source, where, f"{count:,} runs; a campaign has at most {MAX_RUNS:,}: split it or use "
+                             f"[random] samples over the space")
+    return count
 
 
 def _tidy(x: float) -> float:
@@ -153,7 +165,7 @@ def _grid_values(source: Path, key: str, spec: Any) -> list[Any]:
             if not isinstance(args, list) or len(args) != 3:
                 _fail(source, where, f"linspace = [start, stop, count], not {args!r}")
             start, stop = (_number(source, where, a) for a in args[:2])
-            count = _number(source, where, args[2], integer=True)
+            count = _count(source, where, _number(source, where, args[2], integer=True))
             if count < 1:
                 _fail(source, where, f"linspace needs a count >= 1, not {count}")
             values = [_tidy(float(x)) for x in np.linspace(start, stop, count)]
@@ -161,15 +173,18 @@ def _grid_values(source: Path, key: str, spec: Any) -> list[Any]:
             if not isinstance(args, list) or len(args) != 2:
                 _fail(source, where, f"integers = [first, last], not {args!r}")
             first, last = (_number(source, where, a, integer=True) for a in args)
-            values = list(range(first, last + 1))
+            values = list(range(first, first + _count(source, where, last - first + 1)))
     else:
         _fail(source, where, f"must be a list of values or one of {{ linspace = [start, stop, count] }}, "
                              f"{{ integers = [first, last] }}, {{ values = [...] }}, not {spec!r}")
     if not isinstance(values, list) or not values or not all(_is_value(v) for v in values):
         _fail(source, where, f"needs a non-empty list of numbers, booleans or arrays, not {values!r}")
-    repeated = [v for i, v in enumerate(values) if v in values[:i]]
-    if repeated:
-        _fail(source, where, f"value {repeated[0]!r} appears twice")
+    seen: set[Any] = set()
+    for v in values:   # a set, not a scan per value: a grid may have a million values
+        same = float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else toml_value(v)
+        if same in seen:
+            _fail(source, where, f"value {v!r} appears twice")
+        seen.add(same)
     return values
 
 
@@ -234,7 +249,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     from .scenario import parse_override
     for key in data:
         if key not in CAMPAIGN_KEYS:
-            _fail(source, key, f"unknown key; allowed: {', '.join(sorted(CAMPAIGN_KEYS))}")
+            _fail(source, key, _allowed(key, CAMPAIGN_KEYS))
     name = data.get("name", source.stem)
     if not isinstance(name, str) or not name.replace("-", "").replace("_", "").replace(".", "").isalnum():
         _fail(source, "name", f"must be a word (letters, digits, . _ -), not {name!r}")
@@ -244,6 +259,8 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     if not isinstance(data.get("base"), str):
         _fail(source, "base", "the base scenario file is required, e.g. base = \"../paper.toml\" "
                               "(relative to the campaign file)")
+    if "\0" in data["base"]:
+        _fail(source, "base", f"{data['base']!r}: a file name cannot hold a NUL character")
     base = (source.parent / data["base"]).resolve()
     if not base.is_file():
         _fail(source, "base", f"{data['base']!r}: no such scenario file ({base})")
@@ -266,7 +283,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     rnd = data.get("random", {})
     for key in rnd:
         if key not in RANDOM_KEYS:
-            _fail(source, f"[random] {key}", f"unknown key; allowed: {', '.join(sorted(RANDOM_KEYS))}")
+            _fail(source, f"[random] {key}", _allowed(key, RANDOM_KEYS))
     parameters = []
     seed, samples = None, 0
     if rnd:
@@ -274,6 +291,8 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
         samples = _number(source, "[random] samples", rnd.get("samples"), integer=True)
         if samples < 1:
             _fail(source, "[random] samples", f"must be >= 1, not {samples}")
+        if seed < 0:
+            _fail(source, "[random] seed", f"must be >= 0 (numpy's seeds are), not {seed}")
         table = rnd.get("parameters")
         if not isinstance(table, dict) or not table:
             _fail(source, "[random.parameters]", "name at least one value to draw, e.g. "
@@ -285,6 +304,7 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
             parameters.append(_random_parameter(source, key, spec))
     for key in list(grid) + [p.key for p in parameters]:
         fixed.pop(key, None)   # a varying key wins over [set]
+    _count(source, "[grid] x [random] samples", math.prod(len(v) for v in grid.values()) * max(samples, 1))
     campaign = Campaign(name, description, source, base, fixed, grid, seed, samples, parameters)
     campaign.runs = expand(campaign)
     return campaign

@@ -13,9 +13,11 @@ from .outdir import check_writable
 
 def _run(args: argparse.Namespace) -> int:
     from .metrics import table
-    from .run import run_scenario
+    from .run import load_scenario, run_scenario
+    from .scenario import check_metrics_window
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("results") / path.stem
+    check_metrics_window(load_scenario(path, args.set))
     check_writable(out)
     try:
         with interrupt.deferred():   # Ctrl-C stops the run at its next chunk; what was computed is written
@@ -24,7 +26,8 @@ def _run(args: argparse.Namespace) -> int:
         raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run's results could not "
                          f"all be written to {out}/") from None
     print(table(output.metrics))
-    written = "trajectory.csv, metrics.json" + ("" if args.no_plots else ", errors.png, inputs.png")
+    plotted = not args.no_plots and len(output.result.data) > 1   # run.write_outputs plots two points or more
+    written = "trajectory.csv, metrics.json" + (", errors.png, inputs.png" if plotted else "")
     print(f"wrote {written} to {out}/")
     if output.result.status == interrupt.INTERRUPTED:
         return EXIT_INTERRUPTED

@@ -24,6 +24,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from . import interrupt
 from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, fmu_path
 from .scenario import FMU_SECTIONS, Scenario, ScenarioError
 
@@ -127,7 +128,7 @@ class Loop:
         for begin in range(0, n + 1, CHUNK):
             rows = native(ctypes.byref(spec), t0, h, n, begin, min(begin + CHUNK, n + 1), int(jacobi),
                           data, ctypes.byref(status), ctypes.byref(who))
-            if status.value:
+            if status.value or interrupt.requested():   # Ctrl-C: keep the rows so far
                 break
             if progress is not None:
                 progress(min(begin + CHUNK, n), n)
@@ -172,6 +173,8 @@ class Loop:
                 return k + 1, sc, c.name, "fmi2DoStep"
             if progress is not None and k % 2000 == 0:
                 progress(k, n)
+            if k % 2000 == 0 and interrupt.requested():   # Ctrl-C: keep the rows so far, as the C loop does
+                return k + 1, 0, "", ""
         return n + 1, 0, "", ""
 
 
@@ -242,6 +245,8 @@ class Simulator:
         end_time = float(data[-1, 0]) if rows else scenario.start_time
         parameters = {"plant": self.plant.parameter_values(scenario.plant),
                       "controller": self.controller.parameter_values(scenario.controller)}
-        return RunResult(scenario, self.loop.columns, data, "OK" if not status else STATUS_NAMES[status],
-                         message, end_time, parameters)
+        name = "OK" if not status else STATUS_NAMES[status]
+        if name == "OK" and rows < n + 1:   # stopped early without an FMU's word: Ctrl-C
+            name, message = interrupt.INTERRUPTED, "stopped by Ctrl-C"
+        return RunResult(scenario, self.loop.columns, data, name, message, end_time, parameters)
 

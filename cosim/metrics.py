@@ -62,6 +62,7 @@ class RunMetrics:
     after: float
     channels: list[ChannelMetrics]
     rotors: list[RotorMetrics] = field(default_factory=list)   # empty unless the plant is in rotor mode
+    not_computed: dict[str, str] = field(default_factory=dict)  # "phi.rms_error_after" -> why it is NaN
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -158,19 +159,36 @@ def _time_clamped(result: RunResult, i: int) -> float:
 def compute(result: RunResult) -> RunMetrics:
     cfg = result.scenario.metrics
     if len(result.data) == 0:   # failed before its first exchange: nothing to measure
-        return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, [])
+        return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, [],
+                          not_computed={"*": "no communication point was reached: nothing to measure"})
     t, e, u = result.time, errors(result), inputs(result)
     channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
                 for i in range(4)]
     for i, c in enumerate(channels):
         c.time_clamped = _time_clamped(result, i)
     return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels,
-                      rotor_metrics(result))
+                      rotor_metrics(result), not_computed(result.time, cfg.after, channels))
+
+
+AFTER_FIELDS = {"rms_error_after": 1, "max_error_after": 1, "input_roughness_after": 3}   # points needed
+
+
+def not_computed(t: np.ndarray, after: float, channels: list[ChannelMetrics]) -> dict[str, str]:
+    """Why a metric over t >= after is NaN: the run has too few communication points there."""
+    late = int(np.count_nonzero(t >= after))
+    why = {}
+    for c in channels:
+        for name, needed in AFTER_FIELDS.items():
+            if math.isnan(getattr(c, name)):
+                why[f"{c.channel}.{name}"] = (
+                    f"the run ended at t = {t[-1]:g} s, before [metrics] after = {after:g} s" if not late else
+                    f"needs {needed} communication points at t >= {after:g} s, the run has {late}")
+    return why
 
 
 def _fmt(x: float | None) -> str:
-    """A metric: None is a settling time that never comes."""
-    return number(x, missing="never")
+    """A metric: None is a settling time that never comes, NaN one not computed (the table says why)."""
+    return number(x, missing="never", nan="n/a")
 
 
 def table(metrics: RunMetrics) -> str:
@@ -191,11 +209,31 @@ def table(metrics: RunMetrics) -> str:
         rows.append(("t u clamped (s)", lambda c: _fmt(c.time_clamped)))
     header = ["", *CHANNELS]
     body = [[label, *(f(c) for c in metrics.channels)] for label, f in rows]
-    lines = [f"scenario {metrics.scenario}", *aligned([header, *body])]
+    lines = [f"scenario {metrics.scenario}", *(aligned([header, *body]) if metrics.channels else [])]
+    lines += [f"not computed: {what}: {why}" for why, what in _reasons(metrics.not_computed).items()]
     if metrics.rotors:
         lines += aligned(_rotor_rows(metrics.rotors))
     status = f"status: {metrics.status}" + (f" at t = {metrics.end_time:.4f} s: {metrics.message}" if metrics.message else "")
     return "\n".join([*lines, status])
+
+
+_LABELS = {"rms_error_after": "RMS |e|", "max_error_after": "max |e|", "input_roughness_after": "rough(u)"}
+
+
+def _reasons(not_computed: dict[str, str]) -> dict[str, str]:
+    """The metrics not computed, grouped by their reason: reason -> 'RMS |e|, rough(u) of phi, psi'."""
+    grouped: dict[str, list[str]] = {}
+    for key, why in not_computed.items():
+        grouped.setdefault(why, []).append(key)
+    out = {}
+    for why, keys in grouped.items():
+        if keys == ["*"]:
+            out[why] = "every metric"
+            continue
+        names = list(dict.fromkeys(_LABELS.get(k.split(".")[1], k.split(".")[1]) for k in keys))
+        channels = list(dict.fromkeys(k.split(".")[0] for k in keys))
+        out[why] = f"{', '.join(names)} of {'every channel' if len(channels) == len(CHANNELS) else ', '.join(channels)}"
+    return out
 
 
 def _rotor_rows(rotors: list[RotorMetrics]) -> list[list[str]]:

@@ -30,6 +30,8 @@ METRICS_KEYS = {"after", "band", "input_limit"}
 OUTPUT_KEYS = {"variables"}
 RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
+MAX_STEPS = 10_000_000                    # communication points of one run: each is a row of the record
+FMI_INTEGER = (-2**31, 2**31 - 1)         # fmi2Integer is a C int
 
 
 class ScenarioError(ValueError):
@@ -143,6 +145,8 @@ def _typed(source: str, key: str, info: ParameterInfo, value: Any) -> Any:
     if info.type == "Integer":
         if isinstance(value, bool) or not isinstance(value, int):
             _fail(source, key, f"is an Integer, not {value!r}")
+        if not FMI_INTEGER[0] <= value <= FMI_INTEGER[1]:   # it would wrap silently in the C int
+            _fail(source, key, f"{value} is outside the FMU's Integer range [{FMI_INTEGER[0]}, {FMI_INTEGER[1]}]")
     elif isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f"is a Real (a number), not {value!r}")
     if not math.isfinite(value):
@@ -228,6 +232,10 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     step = _number(source, "[simulation] step", sim.get("step", 1e-3), positive=True)
     if stop <= start:
         _fail(source, "[simulation] stop_time", f"{stop} must be after start_time {start}")
+    if (stop - start) / step > MAX_STEPS:
+        _fail(source, "[simulation] step", f"{step:g} s over stop_time - start_time = {stop - start:g} s is "
+                                           f"{(stop - start) / step:.3g} steps; at most {MAX_STEPS:,} (every step is "
+                                           f"a row of the recorded trajectory): a larger step or a shorter run")
     if abs((stop - start) / step - round((stop - start) / step)) > 1e-6:
         _fail(source, "[simulation] step", f"{step} s must divide stop_time - start_time = {stop - start} s")
     coupling = sim.get("coupling", "gauss-seidel")
@@ -253,7 +261,7 @@ def parse_override(text: str) -> tuple[str, Any]:
     key, raw = (s.strip() for s in text.split("=", 1))
     try:
         value = tomllib.loads(f"v = {raw}")["v"]
-    except tomllib.TOMLDecodeError:
+    except (tomllib.TOMLDecodeError, RecursionError, ValueError):
         value = raw
     return key, value
 
@@ -269,18 +277,45 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
                                 f"simulation.NAME or metrics.NAME")
         if section not in {"plant", "controller", "simulation", "metrics"}:
             raise ScenarioError(f"--set {text!r}: {_allowed(section, {'plant', 'controller', 'simulation', 'metrics'})}")
-        data.setdefault(section, {})[name] = value
+        if not isinstance(data.setdefault(section, {}), dict):
+            raise ScenarioError(f"--set {text!r}: the scenario's {section} is {data[section]!r}, not a table [{section}]")
+        data[section][name] = value
     return data
 
 
+def check_metrics_window(scenario: Scenario) -> None:
+    """A metrics window that starts at or after the end of the run measures nothing: refused."""
+    after = scenario.metrics.after
+    if after >= scenario.stop_time:
+        _fail(scenario.source, "[metrics] after", f"{after:g} s is not inside the run ({scenario.start_time:g} "
+                                                  f"to simulation.stop_time = {scenario.stop_time:g} s): RMS, max |e| "
+                                                  f"and rough(u) after it would measure nothing; set it below the stop time")
+
+
 def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:
-    """The file's tables; a missing file or bad TOML is one error naming the file."""
+    """The file's tables; a file that cannot be read, is not UTF-8 or is not TOML is one error naming it."""
     try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise error(f"{path}: no such {what} file") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a folder; name a {what} file (.toml) in it") from None
+    except OSError as problem:
+        raise error(f"{path}: cannot read this {what} file: {problem.strerror or problem}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as problem:
+        found = "UTF-16" if raw[:2] in (b"\xff\xfe", b"\xfe\xff") else \
+            f"byte {problem.start} is {raw[problem.start:problem.start + 1]!r}"
+        raise error(f"{path}: not a UTF-8 text file ({found}); TOML files are UTF-8") from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as problem:
         raise error(f"{path}: not valid TOML: {problem}") from None
+    except RecursionError:
+        raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested too deeply") from None
+    except ValueError as problem:   # e.g. an integer of more than 4300 digits
+        raise error(f"{path}: not a TOML file cosim can read: {problem}") from None
 
 
 def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:

@@ -205,11 +205,11 @@ def test_cli_campaign_runs_on_its_own_local_cluster(small: Path, tmp_path: Path)
     def cli(*args: str) -> subprocess.CompletedProcess:
         return subprocess.run([sys.executable, "-m", "cosim", "campaign", str(small), "--out", str(tmp_path),
                                "--quiet", "--workers", "2", *args], cwd=ROOT, capture_output=True, text=True)
-    out = cli("--set", "simulation.stop_time=1.0", "--no-plots")
+    out = cli("--set", "simulation.stop_time=1.0", "--set", "metrics.after=0.5", "--no-plots")
     assert out.returncode == 0, out.stdout + out.stderr
     assert "24 of 24 runs in the table" in out.stdout and "24 runs done" in out.stdout
     assert (tmp_path / "runs.parquet").is_file() and len(pd.read_csv(tmp_path / "runs.csv")) == 24
-    again = cli("--set", "simulation.stop_time=1.0", "--no-plots")
+    again = cli("--set", "simulation.stop_time=1.0", "--set", "metrics.after=0.5", "--no-plots")
     assert again.returncode == 2 and "--resume" in again.stderr
 
 

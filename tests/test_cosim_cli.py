@@ -39,7 +39,7 @@ def test_help_explains_every_command(command, options):
 
 def test_run_writes_trajectory_metrics_and_figures(tmp_path: Path):
     out = cosim("run", str(SCENARIOS / "nominal.toml"), "--out", str(tmp_path), "--quiet",
-                "--set", "simulation.stop_time=3.0")
+                "--set", "simulation.stop_time=3.0", "--set", "metrics.after=1.5")
     assert out.returncode == 0, out.stderr
     assert "settling 5 %" in out.stdout and "status: OK" in out.stdout
     names, data = read_trajectory(tmp_path / "trajectory.csv")
