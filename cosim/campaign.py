@@ -23,6 +23,7 @@ holds no run (only its header) counts as absent.
 """
 from __future__ import annotations
 
+import logging
 import time
 import uuid
 from contextlib import contextmanager, nullcontext
@@ -37,6 +38,7 @@ from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values,
 from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
 from .campaign_tasks import Task, columns, execute
 from . import interrupt
+from .errors import WriteError
 from .fmu import DEFAULT_FMU_DIR
 from .scenario import ScenarioError, apply_overrides, check_metrics_window, parse, read_toml
 
@@ -130,7 +132,8 @@ def _connect(workers: int, scheduler: str | None, timeout: float = CONNECT_TIMEO
     if workers < 1:
         raise CampaignError(f"--workers {workers}: needs at least 1")
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           scheduler_port=0, dashboard_address="127.0.0.1:0", silence_logs=40)
+                           scheduler_port=0, dashboard_address="127.0.0.1:0",
+                           silence_logs=logging.CRITICAL)   # a lost worker is reported by the result, not by logs
     return Client(cluster), cluster
 
 
@@ -196,19 +199,32 @@ def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int =
     with _cluster(workers, scheduler, connect_timeout, result) if pending else nullcontext() as client:
         if interrupt.requested():   # Ctrl-C while the cluster started: the output stays as it was
             raise KeyboardInterrupt
-        writer = start_output(campaign, out_dir, resume, overwrite)
-        try:
-            if pending:
-                _execute(client, pending, retries, writer, result, progress, on_row)
-        finally:
-            writer.close()
-    result.table = final_table(campaign, out_dir / "runs.csv")
-    write_final(result.table, out_dir)
-    (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
-    if plots and len(result.table):
-        from .campaign_plots import plot_campaign
-        plot_campaign(campaign, result.table, out_dir)
+        with _kept_on_write_error(out_dir / "runs.csv", result):
+            writer = start_output(campaign, out_dir, resume, overwrite)
+            try:
+                if pending:
+                    _execute(client, pending, retries, writer, result, progress, on_row)
+            finally:
+                writer.close()
+    with _kept_on_write_error(out_dir / "runs.csv", result):
+        result.table = final_table(campaign, out_dir / "runs.csv")
+        write_final(result.table, out_dir)
+        (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
+        if plots and len(result.table):
+            from .campaign_plots import plot_campaign
+            plot_campaign(campaign, result.table, out_dir)
     return result
+
+
+@contextmanager
+def _kept_on_write_error(csv_path: Path, result: CampaignResult) -> Iterator[None]:
+    """A write that fails (a full disk) stops the campaign with one sentence saying what is kept."""
+    try:
+        yield
+    except OSError as error:
+        raise WriteError(f"{error.filename or csv_path}: {error.strerror or error}: the campaign stopped; "
+                         f"{csv_path} keeps every run written before ({result.executed} by this call; a line cut "
+                         f"short is dropped): make room and run again with --resume") from None
 
 
 def _execute(client: Any, pending: list[Task], retries: int, writer: RowWriter, result: CampaignResult,

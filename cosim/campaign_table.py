@@ -47,7 +47,10 @@ class RowWriter:
         self.file.flush()
 
     def close(self) -> None:
-        self.file.close()
+        try:
+            self.file.close()
+        except OSError:   # the flush of a line a full disk refused: write() has raised it already
+            pass
 
 
 def drop_partial_line(path: Path) -> None:
@@ -89,11 +92,15 @@ def write_final(table: pd.DataFrame, out_dir: Path) -> None:
     """runs.csv rewritten in grid order (atomically) and runs.parquet beside it."""
     csv_path = out_dir / "runs.csv"
     tmp = csv_path.with_suffix(".csv.tmp")
-    with tmp.open("w", encoding="utf-8", newline="") as f:
-        f.write(_line(list(table.columns)))
-        for values in table.itertuples(index=False):
-            f.write(_line(list(values)))
-    os.replace(tmp, csv_path)
+    try:
+        with tmp.open("w", encoding="utf-8", newline="") as f:
+            f.write(_line(list(table.columns)))
+            for values in table.itertuples(index=False):
+                f.write(_line(list(values)))
+        os.replace(tmp, csv_path)
+    except BaseException:   # a full disk, Ctrl-C: runs.csv stays as it was, and no .tmp is left
+        tmp.unlink(missing_ok=True)
+        raise
     table.to_parquet(out_dir / "runs.parquet", engine="pyarrow", index=False)
 
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
@@ -55,6 +56,7 @@ def _campaign(args: argparse.Namespace) -> int:
     if args.resume and args.overwrite:
         raise CampaignError("--resume and --overwrite contradict each other: pass one of them")
     campaign = load_campaign(args.campaign, args.set)
+    logging.getLogger("asyncio").setLevel(logging.CRITICAL)   # Dask's futures of a killed worker: reported as lost runs
     out = Path(args.out) if args.out else Path("results") / "campaigns" / campaign.name
     check_writable(out)
     # Ctrl-C: no new runs, the finished ones are kept; a second one stops at once. Only this process

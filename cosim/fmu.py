@@ -66,7 +66,7 @@ _LOG_SINKS: dict[int, list[str]] = {}
 
 
 def _dispatch(env: Any, instance: bytes, status: int, category: bytes, message: bytes) -> None:
-    text = message.decode("utf-8", "replace") if message else ""
+    text = " ".join(message.decode("utf-8", "replace").split()) if message else ""   # one line, single spaces
     sink = _LOG_SINKS.get(env or 0)
     if sink is None:
         print(f"[{STATUS_NAMES[status] if 0 <= status < len(STATUS_NAMES) else status}] "
