@@ -233,7 +233,7 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     if stop <= start:
         _fail(source, "[simulation] stop_time", f"{stop} must be after start_time {start}")
     if (stop - start) / step > MAX_STEPS:
-        _fail(source, "[simulation] step", f"{step:g} s over stop_time - start_time = {stop - start:g} s is "
+        _fail(source, "[simulation] step", f"{step:g} s over simulation.stop_time - simulation.start_time = {stop - start:g} s is "
                                            f"{(stop - start) / step:.3g} steps; at most {MAX_STEPS:,} (every step is "
                                            f"a row of the recorded trajectory): a larger step or a shorter run")
     if abs((stop - start) / step - round((stop - start) / step)) > 1e-6:
@@ -315,7 +315,7 @@ def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError)
     except RecursionError:
         raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested too deeply") from None
     except ValueError as problem:   # e.g. an integer of more than 4300 digits
-        raise error(f"{path}: not a TOML file cosim can read: {problem}") from None
+        raise error(f"{path}: not a TOML file cosim can read: {str(problem).split(';')[0]}") from None
 
 
 def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:

@@ -1,0 +1,258 @@
+"""Each input that once reached the user as a Python traceback (issue 11's fuzzing, issue 15's new
+user) is now one line naming the file, the key or the option, with the README's exit status."""
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from cosim.campaign_spec import MAX_RUNS
+from cosim.scenario import MAX_STEPS
+
+from cli_support import PYTHON, ROOT, assert_clean, cosim, namespace
+from cosim_support import SCENARIOS, ensure_fmus
+
+PAPER = str(SCENARIOS / "paper.toml")
+
+
+@pytest.fixture(scope="module", autouse=True)
+def fmus():
+    ensure_fmus()
+
+
+def campaign_file(tmp_path: Path, body: str, base: str = PAPER, name: str = "c.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(f'base = "{base}"\n' + body)
+    return path
+
+
+# ---- files that are not UTF-8 TOML --------------------------------------------------------------
+
+@pytest.mark.parametrize("content,words", [
+    ('name = "x"\n'.encode("utf-16"), "UTF-16"),
+    (b'name = "caf\xe9"\n', "not a UTF-8 text file"),
+    (bytes(range(256)) * 4, "not a UTF-8 text file"),
+    (("a = " + "[" * 3000 + "]" * 3000 + "\n").encode(), "nested too deeply"),
+    (f"a = {'9' * 5000}\n".encode(), "4300 digits"),
+])
+def test_a_scenario_that_is_not_utf8_toml_is_one_line(tmp_path: Path, content: bytes, words: str):
+    path = tmp_path / "bad.toml"
+    path.write_bytes(content)
+    out = cosim("run", str(path), "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, str(path), words)
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_campaign_that_is_utf16_or_whose_base_is_binary_is_one_line(tmp_path: Path):
+    utf16 = tmp_path / "u.toml"
+    utf16.write_bytes(f'base = "{PAPER}"\n'.encode("utf-16"))
+    assert_clean(cosim("campaign", str(utf16)), 2, str(utf16), "UTF-16")
+    binary = tmp_path / "scenario.bin"
+    binary.write_bytes(bytes(range(256)))
+    path = campaign_file(tmp_path, "[set]\n\"plant.b[1]\" = 0.9\n", base=str(binary))
+    assert_clean(cosim("campaign", str(path), "--out", str(tmp_path / "o")), 2, str(path), "base", "UTF-8")
+
+
+def test_a_directory_or_a_missing_file_is_one_line():
+    assert_clean(cosim("run", str(SCENARIOS)), 2, "is a folder")
+    assert_clean(cosim("run", str(SCENARIOS / "nope.toml")), 2, "no such scenario file")
+    assert_clean(cosim("verify", str(SCENARIOS)), 2, "is a folder")
+    assert_clean(cosim("campaign", str(SCENARIOS / "campaigns")), 2, "is a folder")
+
+
+def test_a_section_given_as_a_number_and_a_set_into_it(tmp_path: Path):
+    path = tmp_path / "num.toml"
+    path.write_text("simulation = 5\n")
+    assert_clean(cosim("run", str(path), "--set", "simulation.step=0.01"), 2, "--set", "not a table")
+    assert_clean(cosim("run", str(path)), 2, "[simulation]", "must be a table")
+
+
+# ---- campaign values that numpy or the file system refused ---------------------------------------
+
+@pytest.mark.parametrize("body,words", [
+    ('[random]\nseed = -1\nsamples = 2\n[random.parameters]\n"plant.seed" = { integers = [0, 9] }\n',
+     ["[random] seed", ">= 0"]),
+    ('[random]\nseed = 1\nsamples = 2\n[random.parameters]\n"plant.seed" = { integers = [0, 18446744073709551616] }\n',
+     ["[random.parameters]", "64-bit"]),
+    ('[grid]\n"plant.seed" = { integers = [1, 1099511627776] }\n', ["[grid]", "1,099,511,627,776 runs"]),
+    ('[grid]\n"plant.b[2]" = { linspace = [0.1, 1.0, 10000000] }\n', ["[grid]", "10,000,000 runs"]),
+    ('[random]\nseed = 1\nsamples = 10000000\n[random.parameters]\n"plant.b[2]" = { uniform = [0.1, 1] }\n',
+     ["samples", "10,000,000 runs"]),
+    ('[grid]\n"plant.b[2]" = { linspace = [0.1, 1.0, 1000] }\n"plant.b[3]" = { linspace = [0.1, 1.0, 1000] }\n',
+     ["[grid]", "1,000,000 runs", f"at most {MAX_RUNS:,}"]),
+    ('[grd]\n"plant.b[2]" = [0.5]\n', ["grd", "did you mean 'grid'"]),
+    ('[random]\nsed = 1\n', ["[random] sed", "did you mean 'seed'"]),
+])
+def test_campaign_values_are_refused_before_anything_is_expanded(tmp_path: Path, body: str, words: list[str]):
+    path = campaign_file(tmp_path, body)
+    out = cosim("campaign", str(path), "--out", str(tmp_path / "o"), timeout=60)   # expanding first would hang
+    assert_clean(out, 2, str(path), *words)
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_nul_byte_in_base_is_one_line(tmp_path: Path):
+    path = tmp_path / "c.toml"
+    path.write_text('base = "../paper\\u0000.toml"\n')
+    assert_clean(cosim("campaign", str(path)), 2, str(path), "base", "NUL")
+
+
+# ---- runs that cannot be held in memory, values that wrap, results that are empty ----------------
+
+@pytest.mark.parametrize("override", ["simulation.step=1e-300", "simulation.stop_time=1e300", "simulation.step=1e-12"])
+def test_the_number_of_steps_is_bounded_with_a_clear_message(tmp_path: Path, override: str):
+    out = cosim("run", PAPER, "--set", override, "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "--set", "[simulation] step", f"at most {MAX_STEPS:,}")
+
+
+@pytest.mark.parametrize("seed", ["4294967303", "-4294967289", "2147483648"])
+def test_a_seed_outside_the_fmus_integer_range_is_an_error_naming_the_key(tmp_path: Path, seed: str):
+    out = cosim("run", PAPER, "--set", f"plant.seed={seed}", "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "[plant] seed", "Integer range [-2147483648, 2147483647]")
+
+
+def test_a_run_that_ends_before_its_first_point_says_so(tmp_path: Path):
+    out = cosim("run", PAPER, "--set", "controller.v0[1]=1e308", "--out", str(tmp_path), "--quiet")
+    assert_clean(out, 1)
+    assert "status: Error at t = 0.0000 s" in out.stdout and "u[1]" in out.stdout
+    assert "not computed: every metric: no communication point was reached" in out.stdout
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert metrics["status"] == "Error" and metrics["channels"] == [] and "*" in metrics["not_computed"]
+
+
+# ---- no silent nonsense, and errors that name what is wrong --------------------------------------
+
+def test_a_metrics_window_outside_the_run_is_refused_naming_the_key(tmp_path: Path):
+    out = cosim("run", PAPER, "--set", "simulation.stop_time=10", "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "--set 'simulation.stop_time=10'", "[metrics] after", "not inside the run")
+    assert not (tmp_path / "o").exists()
+    path = campaign_file(tmp_path, '[set]\n"simulation.stop_time" = 5.0\n')
+    assert_clean(cosim("campaign", str(path), "--out", str(tmp_path / "c")), 2, str(path), "[metrics] after")
+
+
+def test_a_metric_that_cannot_be_computed_says_why_in_the_table_and_the_json(tmp_path: Path):
+    out = cosim("run", str(SCENARIOS / "paper-noise-free.toml"), "--out", str(tmp_path), "--quiet",
+                "--set", "controller.k1=[1,30000,3,3]")   # a Discard at 8 ms, long before after = 20 s
+    assert_clean(out, 1)
+    assert "RMS |e| t>=20 s" in out.stdout and "n/a" in out.stdout and "nan" not in out.stdout
+    assert "not computed: RMS |e|, max |e|, rough(u) of every channel: the run ended at t = 0.008 s, " \
+           "before [metrics] after = 20 s" in out.stdout
+    why = json.loads((tmp_path / "metrics.json").read_text())["not_computed"]
+    assert why["phi.rms_error_after"] == "the run ended at t = 0.008 s, before [metrics] after = 20 s"
+    short = cosim("run", PAPER, "--out", str(tmp_path / "s"), "--quiet", "--set", "simulation.stop_time=1",
+                  "--set", "metrics.after=0.999")
+    assert "not computed: rough(u) of every channel: needs 3 communication points at t >= 0.999 s, " \
+           "the run has 2" in short.stdout
+
+
+@pytest.mark.parametrize("override,words", [
+    ("plant.bb=1", ["--set 'plant.bb=1'", "[plant] bb", "did you mean 'b'"]),
+    ("plant.m=0", ["--set 'plant.m=0'", "Parameter m = 0 kg is not physical"]),
+    ("plant.b=[1,1,-1,1]", ["--set 'plant.b=[1,1,-1,1]'", "b[3] = -1"]),
+    ("simulation.step=0.0", ["--set 'simulation.step=0.0'", "[simulation] step"]),
+    ("simulaton.step=0.1", ["--set 'simulaton.step=0.1'", "did you mean 'simulation'"]),
+])
+def test_a_set_error_names_the_set(tmp_path: Path, override: str, words: list[str]):
+    out = cosim("run", PAPER, "--set", override, "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, *words)
+    assert out.stderr.startswith("error: --set"), out.stderr
+
+
+def test_fmu_sentences_have_single_spaces(tmp_path: Path):
+    out = cosim("run", PAPER, "--set", "plant.b[1]=-1", "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "Parameter b[1] = -1 is not physical")
+    assert "  " not in out.stderr
+
+
+# ---- outputs that cannot be written: refused before anything is computed -------------------------
+
+def unwritable(tmp_path: Path) -> dict[str, tuple[Path, str]]:
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    return {"existing file": (a_file, "is a file"),
+            "through a file": (a_file / "out", "goes through"),
+            "name over 255 bytes": (tmp_path / ("n" * 300), "300 bytes long")}
+
+
+@pytest.mark.parametrize("case", ["existing file", "through a file", "name over 255 bytes"])
+@pytest.mark.parametrize("command,target", [("run", PAPER), ("verify", PAPER),
+                                            ("campaign", str(SCENARIOS / "campaigns" / "robustness-b.toml"))])
+def test_an_out_that_cannot_be_written_is_refused_first(tmp_path: Path, case: str, command: str, target: str):
+    out_dir, words = unwritable(tmp_path)[case]
+    out = cosim(command, target, "--out", str(out_dir))
+    assert_clean(out, 2, "--out", words)
+    assert "status" not in out.stdout and "verdict" not in out.stdout   # nothing was computed
+
+
+def mounted(tmp_path: Path, options: str, fill: bool = False, after: str = "") -> tuple[Path, list[str]]:
+    """A tmpfs of its own at tmp_path/mnt, in a namespace of its own: the prefix that runs cosim there,
+    then the shell commands `after` (their output on stdout), with cosim's exit status."""
+    mnt = tmp_path / "mnt"
+    mnt.mkdir()
+    filler = f" && (head -c 1048576 /dev/zero > {mnt}/filler 2>/dev/null; true)" if fill else ""
+    prefix = namespace(f"mount -t tmpfs -o {options} tmpfs {mnt}{filler} && "
+                       f"{{ \"$0\" \"$@\"; rc=$?; {after or 'true'}; exit $rc; }}")
+    if prefix is None:
+        pytest.skip("no mount namespace here (unshare -rm)")
+    return mnt, prefix
+
+
+@pytest.mark.parametrize("options,fill,words", [("ro,size=64k", False, "Read-only file system"),
+                                                ("size=16k", True, "No space left on device")])
+def test_an_out_on_a_read_only_or_full_file_system_is_refused_first(tmp_path: Path, options, fill, words):
+    mnt, prefix = mounted(tmp_path, options, fill)
+    for command in ("run", "verify"):
+        out = cosim(command, PAPER, "--out", str(mnt / "o"), prefix=prefix)
+        assert_clean(out, 2, "--out", words)
+        assert "status" not in out.stdout and "verdict" not in out.stdout
+
+
+def test_a_full_disk_during_a_campaign_keeps_the_runs_and_leaves_no_tmp(tmp_path: Path):
+    c = tmp_path / "mnt" / "c"
+    # After the failure: what is left, then more room and --resume, which must complete the table.
+    after = (f'ls -a {c}; mount -o remount,size=4m {c.parent}; "$0" "$@" --resume >/dev/null 2>&1; '
+             f'echo "resumed $?"; python3 -c "import csv; print(\'rows\', len(list(csv.reader(open(\'{c}/runs.csv\')))) - 1)"')
+    mnt, prefix = mounted(tmp_path, "size=16k", after=after)
+    path = campaign_file(tmp_path, '[set]\n"simulation.stop_time" = 0.05\n"metrics.after" = 0.02\n'
+                                   '[random]\nseed = 1\nsamples = 40\n[random.parameters]\n'
+                                   '"plant.seed" = { integers = [1, 1000000] }\n')
+    out = cosim("campaign", str(path), "--out", str(c), "--quiet", "--no-plots", "--workers", "1", prefix=prefix)
+    assert_clean(out, 1, "No space left on device", "runs.csv keeps every run written before", "--resume")
+    assert "runs.csv.tmp" not in out.stdout and "runs.csv" in out.stdout
+    assert "resumed 0" in out.stdout and "rows 40" in out.stdout, out.stdout
+
+
+# ---- Ctrl-C --------------------------------------------------------------------------------------
+
+def test_ctrl_c_in_a_run_writes_what_was_computed_as_interrupted(tmp_path: Path):
+    from cosim.results import read_trajectory
+    # 400 s with the noise held 10 us: about 20 s of simulation, far longer than the wait below.
+    p = subprocess.Popen([PYTHON, "-m", "cosim", "run", PAPER, "--out", str(tmp_path), "--quiet", "--no-plots",
+                          "--set", "simulation.stop_time=400", "--set", "plant.T_d=1e-5"],
+                         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_library(p, "RiseController.so")   # the FMUs are loaded: the run is about to start
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    stdout, stderr = p.communicate(timeout=120)
+    assert p.returncode == 130 and "Traceback" not in stderr, stderr
+    assert "status: interrupted" in stdout and "stopped by Ctrl-C" in stdout
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert metrics["status"] == "interrupted" and 0 < metrics["end_time"] < 400
+    _, data = read_trajectory(tmp_path / "trajectory.csv")
+    assert data[-1, 0] == pytest.approx(metrics["end_time"]) and len(data) == round(metrics["end_time"] / 1e-3) + 1
+
+
+def wait_for_library(p: subprocess.Popen, name: str, timeout: float = 120) -> None:
+    """Until process p has loaded a shared library of this name (or has ended)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and p.poll() is None:
+        try:
+            if name in Path(f"/proc/{p.pid}/maps").read_text():
+                return
+        except OSError:
+            pass
+        time.sleep(0.2)
+    pytest.fail(f"{name} never loaded (exit {p.poll()})")
