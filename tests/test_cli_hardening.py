@@ -3,6 +3,7 @@ user) is now one line naming the file, the key or the option, with the README's 
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import time
@@ -256,3 +257,110 @@ def wait_for_library(p: subprocess.Popen, name: str, timeout: float = 120) -> No
             pass
         time.sleep(0.2)
     pytest.fail(f"{name} never loaded (exit {p.poll()})")
+
+
+# ---- Ctrl-C in a campaign: a terminal sends SIGINT to the whole process group ---------------------
+
+CAMPAIGN = """[set]
+"simulation.stop_time" = 3.0
+"metrics.after" = 1.5
+[random]
+seed = 1
+samples = 12
+[random.parameters]
+"plant.seed" = { integers = [1, 1000000] }
+"""
+
+
+def start_campaign(path: Path, out: Path, *args: str) -> subprocess.Popen:
+    """The campaign command in a process group of its own, as a terminal runs it."""
+    return subprocess.Popen([PYTHON, "-m", "cosim", "campaign", str(path), "--out", str(out), "--quiet",
+                             "--no-plots", *args], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+
+
+def workers(p: subprocess.Popen) -> list[int]:
+    """The pids of the local cluster's worker processes (multiprocessing spawn children of p)."""
+    children = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+    found = []
+    for pid in children:
+        try:
+            if "spawn_main" in Path(f"/proc/{pid}/cmdline").read_text():
+                found.append(int(pid))
+        except OSError:
+            pass
+    return found
+
+
+def wait_until(p: subprocess.Popen, condition, timeout: float = 180) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if p.poll() is not None or time.monotonic() > deadline:
+            pytest.fail(f"the campaign ended (exit {p.poll()}) or timed out before the condition held")
+        time.sleep(0.1)
+
+
+def rows(csv_path: Path) -> int:
+    return max(0, len(csv_path.read_text().splitlines()) - 1) if csv_path.exists() else 0
+
+
+def finish(p: subprocess.Popen) -> subprocess.CompletedProcess:
+    stdout, stderr = p.communicate(timeout=300)
+    return subprocess.CompletedProcess(p.args, p.returncode, stdout, stderr)
+
+
+@pytest.fixture
+def campaign(tmp_path: Path) -> Path:
+    return campaign_file(tmp_path, CAMPAIGN)
+
+
+def test_ctrl_c_in_a_campaign_keeps_the_finished_runs_without_a_worker_traceback(tmp_path: Path, campaign: Path):
+    out = tmp_path / "c"
+    p = start_campaign(campaign, out)
+    wait_until(p, lambda: rows(out / "runs.csv") >= 1)
+    os.killpg(p.pid, signal.SIGINT)
+    done = finish(p)
+    assert_clean(done, 130)
+    assert done.stderr == "" and "interrupted" in done.stdout and "--resume" in done.stdout
+    kept = rows(out / "runs.csv")
+    assert 1 <= kept < 12
+    again = cosim("campaign", str(campaign), "--out", str(out), "--quiet", "--no-plots", "--resume")
+    assert_clean(again, 0)
+    assert f"{12 - kept} runs done, {kept} found" in again.stdout and rows(out / "runs.csv") == 12
+
+
+def test_a_second_ctrl_c_stops_at_once_with_one_line(tmp_path: Path, campaign: Path):
+    out = tmp_path / "c"
+    p = start_campaign(campaign, out)
+    wait_until(p, lambda: rows(out / "runs.csv") >= 1)
+    os.killpg(p.pid, signal.SIGINT)
+    time.sleep(0.2)
+    os.killpg(p.pid, signal.SIGINT)
+    done = finish(p)
+    assert_clean(done, 130)
+    assert done.stderr.strip().splitlines() == ["interrupted (Ctrl-C): the runs that finished are in runs.csv; "
+                                                "--resume completes the campaign"], done.stderr
+    again = cosim("campaign", str(campaign), "--out", str(out), "--quiet", "--no-plots", "--resume")
+    assert_clean(again, 0)
+    assert rows(out / "runs.csv") == 12
+
+
+def test_ctrl_c_while_the_cluster_starts_stops_cleanly_and_writes_nothing(tmp_path: Path, campaign: Path):
+    out = tmp_path / "c"
+    p = start_campaign(campaign, out)
+    wait_until(p, lambda: len(workers(p)) >= 1)   # the cluster is starting
+    os.killpg(p.pid, signal.SIGINT)
+    done = finish(p)
+    assert_clean(done, 130)
+    assert done.stderr.startswith("interrupted (Ctrl-C)") and len(done.stderr.splitlines()) == 1, done.stderr
+    assert not (out / "runs.csv").exists()   # the output is not touched before the cluster is there
+
+
+def test_a_killed_worker_loses_nothing_and_prints_nothing(tmp_path: Path, campaign: Path):
+    out = tmp_path / "c"
+    p = start_campaign(campaign, out)
+    wait_until(p, lambda: rows(out / "runs.csv") >= 1 and workers(p))
+    os.kill(workers(p)[0], signal.SIGKILL)
+    done = finish(p)
+    assert_clean(done, 0)
+    assert done.stderr == "" and rows(out / "runs.csv") == 12 and "12 of 12 runs in the table" in done.stdout
