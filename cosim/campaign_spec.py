@@ -31,6 +31,7 @@ import hashlib
 import itertools
 import json
 import math
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -137,6 +138,8 @@ def _number(source: Path, where: str, x: Any, integer: bool = False) -> float | 
         _fail(source, where, f"must be {'an integer' if integer else 'a finite number'}, not {x!r}")
     if integer and not INT64[0] <= x <= INT64[1]:
         _fail(source, where, f"{x} is outside the 64-bit integers [{INT64[0]}, {INT64[1]}]")
+    if not integer and isinstance(x, int) and abs(x) > sys.float_info.max:
+        _fail(source, where, f"{str(x)[:12]}... ({len(str(x))} digits) is too large for a float")
     return x
 
 
@@ -168,7 +171,7 @@ def _grid_values(source: Path, key: str, spec: Any) -> list[Any]:
             count = _count(source, where, _number(source, where, args[2], integer=True))
             if count < 1:
                 _fail(source, where, f"linspace needs a count >= 1, not {count}")
-            values = [_tidy(float(x)) for x in np.linspace(start, stop, count)]
+            values = [_tidy(float(x)) for x in np.linspace(float(start), float(stop), count)]
         else:
             if not isinstance(args, list) or len(args) != 2:
                 _fail(source, where, f"integers = [first, last], not {args!r}")
@@ -275,6 +278,8 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     for text in overrides or []:
         key, value = parse_override(text)
         _check_key(source, "--set", key)
+        if not _is_value(value):
+            _fail(source, f"--set {text!r}", f"must be a number, boolean, string or array, not {value!r}")
         fixed[key] = value
     grid = {}
     for key, spec in _flatten_keys(data.get("grid", {})).items():

@@ -32,6 +32,7 @@ RECORDED = ("input", "output", "local")   # what the master records at each comm
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
 MAX_STEPS = 10_000_000                    # communication points of one run: each is a row of the record
 FMI_INTEGER = (-2**31, 2**31 - 1)         # fmi2Integer is a C int
+MAX_DEPTH = 16                            # nesting of tables and arrays; a scenario needs 3, a campaign 4
 
 
 class ScenarioError(ValueError):
@@ -124,10 +125,18 @@ def _check_keys(source: str, where: str, table: dict[str, Any], allowed: set[str
             _fail(source, f"{where}{key}", _allowed(key, allowed))
 
 
+def _real(source: str, key: str, value: int | float) -> float:
+    """A TOML number as a float; an integer beyond the doubles is an error, not an OverflowError."""
+    try:
+        return float(value)
+    except OverflowError:
+        _fail(source, key, f"{str(value)[:12]}... ({len(str(value))} digits) is too large for a Real")
+
+
 def _number(source: str, key: str, value: Any, minimum: float | None = None, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f"must be a number, not {value!r}")
-    value = float(value)
+    value = _real(source, key, value)
     if not math.isfinite(value):
         _fail(source, key, f"must be finite, not {value}")
     if positive and value <= 0:
@@ -149,6 +158,8 @@ def _typed(source: str, key: str, info: ParameterInfo, value: Any) -> Any:
             _fail(source, key, f"{value} is outside the FMU's Integer range [{FMI_INTEGER[0]}, {FMI_INTEGER[1]}]")
     elif isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f"is a Real (a number), not {value!r}")
+    else:
+        value = _real(source, key, value)
     if not math.isfinite(value):
         _fail(source, key, f"must be finite, not {value}")
     if not info.min <= value <= info.max:
@@ -199,7 +210,7 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
             for i, x in enumerate(value):
                 if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0:
                     _fail(source, f"[metrics] {key}[{i + 1}]", f"must be a number > 0 (inf allowed), not {x!r}")
-                numbers.append(float(x))
+                numbers.append(_real(source, f"[metrics] {key}[{i + 1}]", x))
             setattr(config, key, numbers)
     return config
 
@@ -263,7 +274,21 @@ def parse_override(text: str) -> tuple[str, Any]:
         value = tomllib.loads(f"v = {raw}")["v"]
     except (tomllib.TOMLDecodeError, RecursionError, ValueError):
         value = raw
+    if depth(value) > MAX_DEPTH:
+        raise ScenarioError(f"--set {text[:40]!r}...: arrays nested more than {MAX_DEPTH} deep")
     return key, value
+
+
+def depth(value: Any) -> int:
+    """How deeply tables and arrays nest in a TOML value (counted without recursion)."""
+    deepest, stack = 0, [(value, 0)]
+    while stack:
+        item, level = stack.pop()
+        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
+        if children is not None:
+            deepest = max(deepest, level + 1)
+            stack.extend((child, level + 1) for child in children)
+    return deepest
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
@@ -309,13 +334,16 @@ def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError)
             f"byte {problem.start} is {raw[problem.start:problem.start + 1]!r}"
         raise error(f"{path}: not a UTF-8 text file ({found}); TOML files are UTF-8") from None
     try:
-        return tomllib.loads(text)
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as problem:
         raise error(f"{path}: not valid TOML: {problem}") from None
     except RecursionError:
         raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested too deeply") from None
     except ValueError as problem:   # e.g. an integer of more than 4300 digits
         raise error(f"{path}: not a TOML file cosim can read: {str(problem).split(';')[0]}") from None
+    if depth(data) > MAX_DEPTH:
+        raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested more than {MAX_DEPTH} deep")
+    return data
 
 
 def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:
