@@ -5,7 +5,7 @@ PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 
-.PHONY: setup fmus paper test clean
+.PHONY: setup fmus paper test fuzz-cli clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -22,6 +22,11 @@ paper: fmus
 
 test: fmus
 	$(PY) -m pytest -q
+
+# The command line's fuzzer for longer than the tests' budget: COSIM_FUZZ_CASES (default 3000) cases
+# of COSIM_FUZZ_SEED (default 0); a failing case prints its one-line replay command.
+fuzz-cli: fmus
+	COSIM_FUZZ_CASES=$${COSIM_FUZZ_CASES:-3000} $(PY) -m pytest -q -s -p no:logging tests/test_cli_fuzz.py
 
 clean:
 	rm -rf build results

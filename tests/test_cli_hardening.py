@@ -38,6 +38,7 @@ def campaign_file(tmp_path: Path, body: str, base: str = PAPER, name: str = "c.t
     (b'name = "caf\xe9"\n', "not a UTF-8 text file"),
     (bytes(range(256)) * 4, "not a UTF-8 text file"),
     (("a = " + "[" * 3000 + "]" * 3000 + "\n").encode(), "nested too deeply"),
+    (("a = " + "[" * 20 + "]" * 20 + "\n").encode(), "nested more than 16 deep"),
     (f"a = {'9' * 5000}\n".encode(), "4300 digits"),
 ])
 def test_a_scenario_that_is_not_utf8_toml_is_one_line(tmp_path: Path, content: bytes, words: str):
@@ -364,3 +365,19 @@ def test_a_killed_worker_loses_nothing_and_prints_nothing(tmp_path: Path, campai
     done = finish(p)
     assert_clean(done, 0)
     assert done.stderr == "" and rows(out / "runs.csv") == 12 and "12 of 12 runs in the table" in done.stdout
+
+
+# ---- a bug is said as one, with its traceback on request -------------------------------------------
+
+def test_an_unexpected_exception_is_exit_3_and_its_traceback_on_request(monkeypatch: pytest.MonkeyPatch, capsys):
+    import cosim.cli
+
+    def broken(args):
+        raise RuntimeError("a bug")
+    monkeypatch.setattr(cosim.cli, "_run", broken)
+    assert cosim.cli.main(["run", PAPER]) == 3
+    assert capsys.readouterr().err == ("error: internal error (a bug in cosim, please report it): RuntimeError: "
+                                       "a bug; COSIM_TRACEBACK=1 shows the traceback\n")
+    monkeypatch.setenv("COSIM_TRACEBACK", "1")
+    with pytest.raises(RuntimeError, match="a bug"):
+        cosim.cli.main(["run", PAPER])
