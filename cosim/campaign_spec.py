@@ -27,6 +27,7 @@ that names the campaign file and the key.
 """
 from __future__ import annotations
 
+import difflib
 import hashlib
 import itertools
 import json
@@ -124,7 +125,9 @@ def _flatten_keys(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
 def _check_key(source: Path, where: str, key: str) -> None:
     section, _, name = key.partition(".")
     if section not in SECTIONS or not name:
-        _fail(source, f"{where} {json.dumps(key)}", f"name a scenario value as SECTION.NAME with SECTION one of "
+        close = difflib.get_close_matches(section, SECTIONS, n=1)
+        hint = f"did you mean {close[0]!r}? " if close and name else ""
+        _fail(source, f"{where} {json.dumps(key)}", f"{hint}name a scenario value as SECTION.NAME with SECTION one of "
                                                    f"{', '.join(SECTIONS)}, e.g. \"plant.b[2]\"")
 
 

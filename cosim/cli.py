@@ -24,8 +24,11 @@ def _run(args: argparse.Namespace) -> int:
         with interrupt.deferred():   # Ctrl-C stops the run at its next chunk; what was computed is written
             output = run_scenario(path, out, args.set, progress=not args.quiet, plots=not args.no_plots)
     except OSError as error:
-        raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run's results could not "
-                         f"all be written to {out}/") from None
+        # A write to a file already open has no file name (numpy's savetxt, a full disk).
+        if error.filename and not Path(error.filename).resolve().is_relative_to(out.resolve()):
+            raise
+        raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run was computed but its "
+                         f"results could not all be written to {out}/") from None
     print(table(output.metrics))
     plotted = not args.no_plots and len(output.result.data) > 1   # run.write_outputs plots two points or more
     written = "trajectory.csv, metrics.json" + (", errors.png, inputs.png" if plotted else "")

@@ -212,6 +212,13 @@ def test_an_out_on_a_read_only_or_full_file_system_is_refused_first(tmp_path: Pa
         assert "status" not in out.stdout and "verdict" not in out.stdout
 
 
+def test_a_disk_that_fills_up_while_a_run_is_written_is_one_line(tmp_path: Path):
+    mnt, prefix = mounted(tmp_path, "size=200k")   # the probe fits, a 2 s trajectory (1.6 MB) does not
+    out = cosim("run", PAPER, "--out", str(mnt / "o"), "--quiet", "--no-plots", "--set", "simulation.stop_time=2",
+                "--set", "metrics.after=1", prefix=prefix)
+    assert_clean(out, 1, "No space left on device", "the run was computed but its results could not all be written")
+
+
 def test_a_full_disk_during_a_campaign_keeps_the_runs_and_leaves_no_tmp(tmp_path: Path):
     c = tmp_path / "mnt" / "c"
     # After the failure: what is left, then more room and --resume, which must complete the table.
