@@ -36,6 +36,8 @@ VALUES = ["0", "-1", "1", "0.5", "1e308", "-1e308", "1e-300", "5e-324", "nan", "
           "4294967303", "-4294967289", "2147483647", "true", "false", '"x"', '""', "[]", "[1, 2]", "[1, 1, 1, 1]",
           "[0.1, 0.2, 0.3, 0.4]", "[[1, 2], [3, 4]]", "{ a = 1 }", "[" * 200 + "]" * 200, "1e999", "0x10",
           "1979-05-27", '"\\u0000"', "[1, nan, 1, 1]", "-0.0", "1_000", "= =", "=", "'plant.x[1]'", "10", "0.001"]
+SANE = ["0.5", "0.9", "1", "2", "0", "0.001", "0.002", "0.04", "[1, 1, 1, 1]", "[0.8, 0.5, 0.7, 0.6]", "true",
+        "false", '"jacobi"', "7"]   # values a run may accept: half of the --set values, so that cases run too
 NUMBERS = re.compile(rb"(?<![\w.\"])-?\d+(?:\.\d+)?(?:e-?\d+)?(?![\w.\"])")
 
 
@@ -130,7 +132,8 @@ def _sets(rng: random.Random) -> list[str]:
     out = []
     for _ in range(rng.choice([0, 0, 1, 1, 2, 3])):
         key = rng.choice(SET_KEYS)
-        out += ["--set", f"{key}={rng.choice(VALUES)}" if rng.random() > 0.05 else key]
+        value = rng.choice(SANE if rng.random() < 0.5 else VALUES)
+        out += ["--set", f"{key}={value}" if rng.random() > 0.05 else key]
     return out
 
 
@@ -138,7 +141,7 @@ def _out(rng: random.Random, tmp: Path, i: int) -> tuple[list[str], str]:
     """An output folder: usually a fresh one, sometimes one that cannot be written."""
     a_file = tmp / "a_file"
     a_file.touch()
-    choice = rng.randrange(10)
+    choice = rng.randrange(20)   # a quarter of the cases
     if choice == 0:
         return ["--out", str(a_file)], "out is a file"
     if choice == 1:
@@ -157,7 +160,7 @@ def case(seed: int, i: int, tmp: Path, seeds: list[tuple[str, bytes]], scheduler
     rng = random.Random(f"{seed}:{i}")
     command, data = rng.choice(seeds)
     mutations = []
-    for _ in range(rng.choice([0, 1, 1, 1, 2, 3])):
+    for _ in range(rng.choice([0, 0, 1, 1, 2, 3])):
         mutation = rng.choice(MUTATIONS)
         data = mutation(rng, data) or data
         mutations.append(mutation.__name__.strip("_"))
