@@ -22,6 +22,8 @@ from typing import Any
 
 from fmpy import read_model_description
 
+from . import tomlfile
+
 COUPLINGS = ("gauss-seidel", "jacobi")
 FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
 TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics", "output"}
@@ -244,9 +246,10 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     if stop <= start:
         _fail(source, "[simulation] stop_time", f"{stop} must be after start_time {start}")
     if (stop - start) / step > MAX_STEPS:
-        _fail(source, "[simulation] step", f"{step:g} s over simulation.stop_time - simulation.start_time = {stop - start:g} s is "
-                                           f"{(stop - start) / step:.3g} steps; at most {MAX_STEPS:,} (every step is "
-                                           f"a row of the recorded trajectory): a larger step or a shorter run")
+        _fail(source, "[simulation] step", f"{step:g} s over simulation.stop_time - simulation.start_time = "
+                                           f"{stop - start:g} s is {(stop - start) / step:.3g} steps; at most "
+                                           f"{MAX_STEPS:,} (every step is a row of the recorded trajectory): "
+                                           f"a larger step or a shorter run")
     if abs((stop - start) / step - round((stop - start) / step)) > 1e-6:
         _fail(source, "[simulation] step", f"{step} s must divide stop_time - start_time = {stop - start} s")
     coupling = sim.get("coupling", "gauss-seidel")
@@ -274,21 +277,9 @@ def parse_override(text: str) -> tuple[str, Any]:
         value = tomllib.loads(f"v = {raw}")["v"]
     except (tomllib.TOMLDecodeError, RecursionError, ValueError):
         value = raw
-    if depth(value) > MAX_DEPTH:
+    if tomlfile.depth(value) > MAX_DEPTH:
         raise ScenarioError(f"--set {text[:40]!r}...: arrays nested more than {MAX_DEPTH} deep")
     return key, value
-
-
-def depth(value: Any) -> int:
-    """How deeply tables and arrays nest in a TOML value (counted without recursion)."""
-    deepest, stack = 0, [(value, 0)]
-    while stack:
-        item, level = stack.pop()
-        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
-        if children is not None:
-            deepest = max(deepest, level + 1)
-            stack.extend((child, level + 1) for child in children)
-    return deepest
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
@@ -319,31 +310,7 @@ def check_metrics_window(scenario: Scenario) -> None:
 
 def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:
     """The file's tables; a file that cannot be read, is not UTF-8 or is not TOML is one error naming it."""
-    try:
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise error(f"{path}: no such {what} file") from None
-    except IsADirectoryError:
-        raise error(f"{path}: is a folder; name a {what} file (.toml) in it") from None
-    except OSError as problem:
-        raise error(f"{path}: cannot read this {what} file: {problem.strerror or problem}") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as problem:
-        found = "UTF-16" if raw[:2] in (b"\xff\xfe", b"\xfe\xff") else \
-            f"byte {problem.start} is {raw[problem.start:problem.start + 1]!r}"
-        raise error(f"{path}: not a UTF-8 text file ({found}); TOML files are UTF-8") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as problem:
-        raise error(f"{path}: not valid TOML: {problem}") from None
-    except RecursionError:
-        raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested too deeply") from None
-    except ValueError as problem:   # e.g. an integer of more than 4300 digits
-        raise error(f"{path}: not a TOML file cosim can read: {str(problem).split(';')[0]}") from None
-    if depth(data) > MAX_DEPTH:
-        raise error(f"{path}: not a TOML file cosim can read: arrays or tables nested more than {MAX_DEPTH} deep")
-    return data
+    return tomlfile.read(path, what, error, MAX_DEPTH)
 
 
 def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:
