@@ -294,7 +294,8 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
         if section not in {"plant", "controller", "simulation", "metrics"}:
             raise ScenarioError(f"--set {text!r}: {_allowed(section, {'plant', 'controller', 'simulation', 'metrics'})}")
         if not isinstance(data.setdefault(section, {}), dict):
-            raise ScenarioError(f"--set {text!r}: the scenario's {section} is {data[section]!r}, not a table [{section}]")
+            raise ScenarioError(f"--set {text!r}: the scenario's {section} is {data[section]!r}, "
+                                f"not a table [{section}]")
         data[section][name] = value
     return data
 
@@ -303,9 +304,10 @@ def check_metrics_window(scenario: Scenario) -> None:
     """A metrics window that starts at or after the end of the run measures nothing: refused."""
     after = scenario.metrics.after
     if after >= scenario.stop_time:
-        _fail(scenario.source, "[metrics] after", f"{after:g} s is not inside the run ({scenario.start_time:g} "
-                                                  f"to simulation.stop_time = {scenario.stop_time:g} s): RMS, max |e| "
-                                                  f"and rough(u) after it would measure nothing; set it below the stop time")
+        _fail(scenario.source, "[metrics] after",
+              f"{after:g} s is not inside the run ({scenario.start_time:g} to simulation.stop_time = "
+              f"{scenario.stop_time:g} s): RMS, max |e| and rough(u) after it would measure nothing; "
+              f"set it below the stop time")
 
 
 def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:

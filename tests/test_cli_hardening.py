@@ -223,7 +223,7 @@ def test_a_full_disk_during_a_campaign_keeps_the_runs_and_leaves_no_tmp(tmp_path
     c = tmp_path / "mnt" / "c"
     # After the failure: what is left, then more room and --resume, which must complete the table.
     after = (f'ls -a {c}; mount -o remount,size=4m {c.parent}; "$0" "$@" --resume >/dev/null 2>&1; '
-             f'echo "resumed $?"; python3 -c "import csv; print(\'rows\', len(list(csv.reader(open(\'{c}/runs.csv\')))) - 1)"')
+             f'echo "resumed $?"; echo "rows $(($(wc -l < {c}/runs.csv) - 1))"')
     mnt, prefix = mounted(tmp_path, "size=16k", after=after)
     path = campaign_file(tmp_path, '[set]\n"simulation.stop_time" = 0.05\n"metrics.after" = 0.02\n'
                                    '[random]\nseed = 1\nsamples = 40\n[random.parameters]\n'
