@@ -11,6 +11,7 @@ line's choice. Without it, Ctrl-C is Python's KeyboardInterrupt, as usual.
 """
 from __future__ import annotations
 
+import os
 import shlex
 import signal
 import sys
@@ -22,6 +23,7 @@ from contextlib import contextmanager
 from typing import Iterator
 
 INTERRUPTED = "interrupted"    # a run's status when Ctrl-C stopped it (not an FMI status)
+_QUIET_TRACKER = "ignore::UserWarning:multiprocessing.resource_tracker"
 
 
 class _State:
@@ -83,14 +85,19 @@ def ignored_by_workers() -> Iterator[None]:
     Python, since an ignored signal stays ignored through exec and Python keeps it so. (A blocked
     signal mask is reset by spawn, and ignoring SIGINT here while they start would lose a Ctrl-C.)"""
     with tempfile.TemporaryDirectory(prefix="cosim-worker-") as folder:
+        if os.statvfs(folder).f_flag & os.ST_NOEXEC:   # no script can run from there: workers hear Ctrl-C
+            yield
+            return
+        previous = spawn.get_executable()
         script = Path(folder) / "python"
-        script.write_text(f"#!/bin/sh\ntrap '' INT\nexec {shlex.quote(sys.executable)} \"$@\"\n")
+        script.write_text(f"#!/bin/sh\ntrap '' INT\nexec {shlex.quote(os.fsdecode(previous))} \"$@\"\n")
         script.chmod(0o755)
         spawn.set_executable(str(script))
         # multiprocessing's resource tracker (spawned the same way, with these -W options) would
         # otherwise list the semaphores of a cluster that a second Ctrl-C left without closing.
-        sys.warnoptions.append("ignore::UserWarning:multiprocessing.resource_tracker")
+        if _QUIET_TRACKER not in sys.warnoptions:
+            sys.warnoptions.append(_QUIET_TRACKER)
         try:
             yield
         finally:
-            spawn.set_executable(sys.executable)
+            spawn.set_executable(previous)
