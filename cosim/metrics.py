@@ -162,8 +162,9 @@ def compute(result: RunResult) -> RunMetrics:
         return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, [],
                           not_computed={"*": "no communication point was reached: nothing to measure"})
     t, e, u = result.time, errors(result), inputs(result)
-    channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
-                for i in range(4)]
+    with np.errstate(over="ignore", invalid="ignore"):   # errors of 1e200: their RMS is inf, said as inf
+        channels = [channel_metrics(i, t, e[:, i], u[:, i], cfg.after, cfg.band[i], cfg.input_limit[i])
+                    for i in range(4)]
     for i, c in enumerate(channels):
         c.time_clamped = _time_clamped(result, i)
     return RunMetrics(result.scenario.name, result.status, result.message, result.end_time, cfg.after, channels,

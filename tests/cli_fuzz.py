@@ -16,6 +16,7 @@ import io
 import json
 import random
 import re
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -51,7 +52,8 @@ class Case:
 class Outcome:
     code: int
     stdout: str
-    stderr: str
+    stderr: str                  # with the Python warnings raised, one line each
+    warnings: int = 0
 
 
 def seed_files(folder: Path) -> list[tuple[str, bytes]]:
@@ -181,12 +183,15 @@ def case(seed: int, i: int, tmp: Path, seeds: list[tuple[str, bytes]], scheduler
 def run(argv: list[str]) -> Outcome:
     """cosim.cli.main in this process, its output captured; argparse's usage errors exit 2."""
     stdout, stderr = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+    with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr), \
+            warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")   # a warning would reach the user's terminal: it counts as said
         try:
             code = main(argv)
         except SystemExit as exit_:
             code = exit_.code if isinstance(exit_.code, int) else 2
-    return Outcome(code, stdout.getvalue(), stderr.getvalue())
+    said = "".join(f"{w.category.__name__}: {w.message}\n" for w in caught)
+    return Outcome(code, stdout.getvalue(), stderr.getvalue() + said, len(caught))
 
 
 def problems(outcome: Outcome, codes: tuple[int, ...]) -> list[str]:
@@ -196,6 +201,8 @@ def problems(outcome: Outcome, codes: tuple[int, ...]) -> list[str]:
     said = outcome.stdout + outcome.stderr
     if "Traceback" in said or "internal error" in said:
         found.append("a traceback or an internal error reached the user")
+    if outcome.warnings:
+        found.append(f"{outcome.warnings} Python warnings reached the user")
     if outcome.code not in codes:
         found.append(f"exit status {outcome.code} is not one the README lists ({codes})")
     error_lines = [line for line in outcome.stderr.splitlines() if line.strip()]

@@ -1,5 +1,5 @@
 """The command line under a seeded fuzzer (tests/cli_fuzz.py): mutated scenario and campaign files,
-random --set values, outputs that cannot be written. No case may let a traceback reach the user,
+random --set values, outputs that cannot be written. No case may let a traceback or a Python warning reach the user,
 end with an exit status the README does not list, or say an error in more than one line.
 
 The budget is a fixed number of cases (COSIM_FUZZ_CASES, default 300: about 20 s here);
