@@ -388,3 +388,36 @@ def test_an_unexpected_exception_is_exit_3_and_its_traceback_on_request(monkeypa
     monkeypatch.setenv("COSIM_TRACEBACK", "1")
     with pytest.raises(RuntimeError, match="a bug"):
         cosim.cli.main(["run", PAPER])
+
+
+# ---- what the CLI fuzzer found (tests/test_cli_fuzz.py), each kept as a case of its own -----------
+
+SHORT = ["--set", "simulation.stop_time=0.05", "--set", "metrics.after=0.02"]
+
+
+def test_fuzz_found_an_integer_beyond_the_doubles_given_as_a_real(tmp_path: Path):
+    out = cosim("run", PAPER, "--out", str(tmp_path / "o"), "--set", f"plant.m={'9' * 400}")
+    assert_clean(out, 2, "[plant] m", "400 digits", "too large for a Real")
+
+
+def test_fuzz_found_nesting_that_tomllib_accepts_but_recursion_did_not(tmp_path: Path):
+    path = campaign_file(tmp_path, '[set]\n"plant.b" = ' + "[" * 400 + "1" + "]" * 400 + "\n")
+    assert_clean(cosim("campaign", str(path), "--out", str(tmp_path / "o")), 2, str(path), "nested more than 16")
+
+
+def test_fuzz_found_a_date_in_a_campaign_set(tmp_path: Path):
+    path = campaign_file(tmp_path, '[grid]\n"plant.b[2]" = [0.5, 0.6]\n')
+    out = cosim("campaign", str(path), "--out", str(tmp_path / "o"), "--set", "plant.T_d=1979-05-27")
+    assert_clean(out, 2, "--set 'plant.T_d=1979-05-27'", "must be a number")
+
+
+def test_fuzz_found_linspace_ends_beyond_64_bits(tmp_path: Path):
+    path = campaign_file(tmp_path, '[grid]\n"plant.seed" = { linspace = [0, 18446744073709551616, 3] }\n')
+    assert_clean(cosim("campaign", str(path), "--out", str(tmp_path / "o")), 2, str(path), "plant.seed")
+
+
+def test_fuzz_found_errors_too_large_to_square_warned_on_the_terminal(tmp_path: Path):
+    out = cosim("run", PAPER, "--out", str(tmp_path), "--quiet", "--no-plots", "--set", "plant.x0[1]=1e200", *SHORT)
+    assert_clean(out, 0)
+    assert "Warning" not in out.stderr and out.stderr == ""
+    assert json.loads((tmp_path / "metrics.json").read_text())["channels"][0]["rms_error_after"] == "inf"
