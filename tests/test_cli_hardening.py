@@ -254,6 +254,19 @@ def test_ctrl_c_in_a_run_writes_what_was_computed_as_interrupted(tmp_path: Path)
     assert data[-1, 0] == pytest.approx(metrics["end_time"]) and len(data) == round(metrics["end_time"] / 1e-3) + 1
 
 
+def test_a_second_ctrl_c_in_a_run_stops_at_once_with_one_line(tmp_path: Path):
+    p = subprocess.Popen([PYTHON, "-m", "cosim", "run", PAPER, "--out", str(tmp_path), "--quiet", "--no-plots",
+                          "--set", "simulation.stop_time=400", "--set", "plant.T_d=1e-5"],
+                         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for_library(p, "RiseController.so")
+    p.send_signal(signal.SIGINT)
+    time.sleep(0.05)
+    p.send_signal(signal.SIGINT)   # while the first one stops the run or its results are written
+    stdout, stderr = p.communicate(timeout=120)
+    assert p.returncode == 130 and "Traceback" not in stdout + stderr, stderr
+    assert stderr in ("", "interrupted (Ctrl-C)\n"), stderr
+
+
 def wait_for_library(p: subprocess.Popen, name: str, timeout: float = 120) -> None:
     """Until process p has loaded a shared library of this name (or has ended)."""
     deadline = time.monotonic() + timeout
