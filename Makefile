@@ -15,7 +15,7 @@ PIP := $(PY) -m pip install --quiet --disable-pip-version-check
 
 FUZZ_SECONDS ?= 600
 
-.PHONY: setup toolchains fmus paper test cross-check claims fuzz clean
+.PHONY: setup toolchains fmus paper test cross-check claims fuzz fuzz-cli clean
 
 $(VENV)/.installed: pyproject.toml requirements.lock setup.py
 	$(PYTHON) -m venv $(VENV)
@@ -43,6 +43,11 @@ cross-check: fmus
 fuzz: setup
 	$(PY) build.py --fuzz
 	$(PY) tests/fuzz/fuzz.py --seconds $(FUZZ_SECONDS)
+
+# The command line's fuzzer for longer than the tests' budget: COSIM_FUZZ_CASES (default 3000) cases
+# of COSIM_FUZZ_SEED (default 0); a failing case prints its one-line replay command.
+fuzz-cli: fmus
+	COSIM_FUZZ_CASES=$${COSIM_FUZZ_CASES:-3000} $(PY) -m pytest -q -s -p no:logging tests/test_cli_fuzz.py
 
 clean:
 	rm -rf build results

@@ -23,8 +23,8 @@ holds no run (only its header) counts as absent.
 """
 from __future__ import annotations
 
+import logging
 import time
-import tomllib
 import uuid
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
@@ -37,8 +37,10 @@ from tqdm import tqdm
 from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
 from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
 from .campaign_tasks import Task, columns, execute, run_scenario
+from . import interrupt
+from .errors import WriteError
 from .fmu import DEFAULT_FMU_DIR
-from .scenario import ScenarioError
+from .scenario import ScenarioError, check_metrics_window, read_toml
 
 RowCallback = Callable[[dict[str, Any]], None]
 
@@ -94,7 +96,9 @@ def validate(campaign: Campaign, fmu_dir: Path | None = None, controller: str = 
             overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
             source = str(campaign.base)
             try:
-                sim.prepare(run_scenario(base_data, overrides, source, controller, sim.fmus, fmu_dir))
+                scenario = run_scenario(base_data, overrides, source, controller, sim.fmus, fmu_dir)
+                check_metrics_window(scenario)
+                sim.prepare(scenario)
             except ScenarioError as error:
                 said = str(error).removeprefix(f"{source}: ").removeprefix("--set ")
                 raise CampaignError(f"{campaign.source}: {where} \"{key}\" = {toml_value(value)}: {said}") from None
@@ -102,9 +106,9 @@ def validate(campaign: Campaign, fmu_dir: Path | None = None, controller: str = 
 
 def _base_data(campaign: Campaign) -> dict[str, Any]:
     try:
-        return tomllib.loads(campaign.base.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as error:
-        raise CampaignError(f"{campaign.source}: base: {campaign.base}: not valid TOML: {error}") from None
+        return read_toml(campaign.base, "scenario")
+    except ScenarioError as error:
+        raise CampaignError(f"{campaign.source}: base: {error}") from None
 
 
 def tasks(campaign: Campaign, fmu_dir: Path | None = None, controller: str = "rise") -> list[Task]:
@@ -130,7 +134,8 @@ def _connect(workers: int, scheduler: str | None, timeout: float = CONNECT_TIMEO
     if workers < 1:
         raise CampaignError(f"--workers {workers}: needs at least 1")
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           scheduler_port=0, dashboard_address="127.0.0.1:0", silence_logs=40)
+                           scheduler_port=0, dashboard_address="127.0.0.1:0",
+                           silence_logs=logging.CRITICAL)   # a lost worker is reported by the result, not by logs
     return Client(cluster), cluster
 
 
@@ -190,24 +195,40 @@ def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int =
     controller: the controller in the loop (cosim.compare.CONTROLLERS; `cosim compare --campaign`)."""
     out_dir = Path(out_dir) if out_dir else Path("results") / "campaigns" / campaign.name
     if check:
-        validate(campaign, fmu_dir, controller)
+        with interrupt.raising():   # Ctrl-C (cosim.interrupt.deferred) stops the checks at once
+            validate(campaign, fmu_dir, controller)
     done = prepare_output(campaign, out_dir, resume, overwrite)
     pending = [t for t in tasks(campaign, fmu_dir, controller) if t.run_id not in done]
     result = CampaignResult(campaign, pd.DataFrame(), out_dir, skipped=len(campaign.runs) - len(pending))
     with _cluster(workers, scheduler, connect_timeout, result) if pending else nullcontext() as client:
-        writer = start_output(campaign, out_dir, resume, overwrite)
-        try:
-            if pending:
-                _execute(client, pending, retries, writer, result, progress, on_row)
-        finally:
-            writer.close()
-    result.table = final_table(campaign, out_dir / "runs.csv")
-    write_final(result.table, out_dir)
-    (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
-    if plots and len(result.table):
-        from .campaign_plots import plot_campaign
-        plot_campaign(campaign, result.table, out_dir)
+        if interrupt.requested():   # Ctrl-C while the cluster started: the output stays as it was
+            raise KeyboardInterrupt
+        with _kept_on_write_error(out_dir / "runs.csv", result):
+            writer = start_output(campaign, out_dir, resume, overwrite)
+            try:
+                if pending:
+                    _execute(client, pending, retries, writer, result, progress, on_row)
+            finally:
+                writer.close()
+    with _kept_on_write_error(out_dir / "runs.csv", result):
+        result.table = final_table(campaign, out_dir / "runs.csv")
+        write_final(result.table, out_dir)
+        (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
+        if plots and len(result.table):
+            from .campaign_plots import plot_campaign
+            plot_campaign(campaign, result.table, out_dir)
     return result
+
+
+@contextmanager
+def _kept_on_write_error(csv_path: Path, result: CampaignResult) -> Iterator[None]:
+    """A write that fails (a full disk) stops the campaign with one sentence saying what is kept."""
+    try:
+        yield
+    except OSError as error:
+        raise WriteError(f"{error.filename or csv_path}: {error.strerror or error}: the campaign stopped; "
+                         f"{csv_path} keeps every run written before ({result.executed} by this call; a line cut "
+                         f"short is dropped): make room and run again with --resume") from None
 
 
 def _execute(client: Any, pending: list[Task], retries: int, writer: RowWriter, result: CampaignResult,
@@ -222,7 +243,7 @@ def _execute(client: Any, pending: list[Task], retries: int, writer: RowWriter, 
         ids = {f.key: t.run_id for f, t in zip(futures, pending)}
         total = result.skipped + len(pending)
         with tqdm(total=total, initial=result.skipped, unit="run", disable=not progress,
-                  desc=result.campaign.name) as bar:
+                  desc=result.campaign.name) as bar, interrupt.raising():
             for future in as_completed(futures):
                 try:
                     row = future.result()

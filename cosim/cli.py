@@ -2,24 +2,38 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
-from .fmu import FMUError
-from .scenario import ScenarioError
-
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+from . import interrupt
+from .errors import (EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, WriteError, blame_override,
+                     describe, show_traceback)
+from .outdir import check_writable
 
 
 def _run(args: argparse.Namespace) -> int:
     from .metrics import table
-    from .run import run_scenario
+    from .run import load_scenario, run_scenario
+    from .scenario import check_metrics_window
     path = Path(args.scenario)
     out = Path(args.out) if args.out else Path("results") / path.stem
-    output = run_scenario(path, out, args.set + _output_overrides(args), progress=not args.quiet,
-                          plots=not args.no_plots)
+    overrides = args.set + _output_overrides(args)
+    check_metrics_window(load_scenario(path, overrides))
+    check_writable(out)
+    try:
+        with interrupt.deferred():   # Ctrl-C stops the run at its next chunk; what was computed is written
+            output = run_scenario(path, out, overrides, progress=not args.quiet, plots=not args.no_plots)
+    except OSError as error:
+        # A write to a file already open has no file name (numpy's savetxt, a full disk).
+        if error.filename and not Path(error.filename).resolve().is_relative_to(out.resolve()):
+            raise
+        raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run was computed but its "
+                         f"results could not all be written to {out}/") from None
     print(table(output.metrics))
     print(f"wrote {', '.join(f.name for f in output.files)} to {out}/")
+    if output.result.status == interrupt.INTERRUPTED:
+        return EXIT_INTERRUPTED
     return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
 
 
@@ -38,8 +52,9 @@ def _verify(args: argparse.Namespace) -> int:
     scenario = load_scenario(path, args.set)
     from .beta_sweep import parse_beta_values
     values = parse_beta_values(args.beta_values) if args.beta_sweep or args.beta_values else None
-    verification = verify_scenario(scenario, reading=args.norm)
     out = Path(args.out) if args.out else Path("results") / path.stem
+    check_writable(out)   # before the simulation and CasADi's minutes, not after
+    verification = verify_scenario(scenario, reading=args.norm)
     write_json(verification, out / "verify.json")
     print(table(verification))
     print(f"wrote verify.json to {out}/")
@@ -59,12 +74,19 @@ def _campaign(args: argparse.Namespace) -> int:
     if args.resume and args.overwrite:
         raise CampaignError("--resume and --overwrite contradict each other: pass one of them")
     campaign = load_campaign(args.campaign, args.set)
-    result = run_campaign(campaign, Path(args.out) if args.out else None, workers=args.workers,
-                          scheduler=args.scheduler, resume=args.resume, overwrite=args.overwrite,
-                          progress=not args.quiet, plots=not args.no_plots)
+    logging.getLogger("asyncio").setLevel(logging.CRITICAL)   # Dask's futures of a killed worker: reported as lost runs
+    out = Path(args.out) if args.out else Path("results") / "campaigns" / campaign.name
+    check_writable(out)
+    # Ctrl-C: no new runs, the finished ones are kept; a second one stops at once. Only this process
+    # hears it: the local cluster's workers ignore it (a terminal sends it to the whole process group).
+    with interrupt.deferred(), interrupt.ignored_by_workers():
+        result = run_campaign(campaign, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+                              overwrite=args.overwrite, progress=not args.quiet, plots=not args.no_plots)
     print(summary(campaign, result.table))
     print(f"{result.note()}; wrote runs.csv, runs.parquet, summary.txt"
           f"{'' if args.no_plots else ' and plots'} to {result.out_dir}/")
+    if result.interrupted:
+        return EXIT_INTERRUPTED
     return EXIT_OK if result.ok else EXIT_FAILED
 
 
@@ -106,7 +128,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="cosim",
         description="Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs "
                     "(Ton and MacKunis, CDC 2012) on fmpy. Set up first: make setup (see the README).",
-        epilog="Exit status: 0 success, 1 the run failed or a check did not hold, 2 bad input.")
+        epilog="Exit status: 0 success, 1 the run failed, a check did not hold or results could not be written, "
+               "2 bad input (nothing runs), 3 a bug in cosim, 130 interrupted (Ctrl-C; what was computed is written).")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     run = sub.add_parser("run", help="run one scenario: trajectory (Parquet, CSV or .mat), metrics.json, errors.png, inputs.png",
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
@@ -195,9 +218,13 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
-    except (ScenarioError, FileNotFoundError) as error:
-        print(f"error: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except FMUError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return EXIT_FAILED
+    except Exception as error:   # noqa: BLE001 - every failure is one line and an exit status (cosim.errors)
+        if show_traceback():
+            raise
+        code, line = describe(blame_override(error, getattr(args, "scenario", ""), args.set))
+    except KeyboardInterrupt as error:
+        code, line = describe(error)
+        if args.command == "campaign":
+            line += ": the runs that finished are in runs.csv; --resume completes the campaign"
+    print(f"{'error: ' if code != EXIT_INTERRUPTED else ''}{line}", file=sys.stderr)
+    return code
