@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from . import interrupt
+from .scenario import ScenarioError
 from .errors import (EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, WriteError, blame_override,
                      describe, show_traceback)
 from .outdir import check_writable

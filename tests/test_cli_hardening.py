@@ -250,7 +250,8 @@ def test_ctrl_c_in_a_run_writes_what_was_computed_as_interrupted(tmp_path: Path)
     assert "status: interrupted" in stdout and "stopped by Ctrl-C" in stdout
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert metrics["status"] == "interrupted" and 0 < metrics["end_time"] < 400
-    _, data = read_trajectory(tmp_path / "trajectory.csv")
+    written, = [f for f in tmp_path.glob("trajectory.*") if not f.name.endswith(".units.csv")]
+    _, data = read_trajectory(written)
     assert data[-1, 0] == pytest.approx(metrics["end_time"]) and len(data) == round(metrics["end_time"] / 1e-3) + 1
 
 

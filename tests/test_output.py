@@ -111,7 +111,7 @@ def test_bad_output_values_name_the_key(override, message):
 
 def test_the_command_line_chooses_variables_interval_and_format(tmp_path: Path):
     out = subprocess.run([sys.executable, "-m", "cosim", "run", str(SCENARIOS / "paper.toml"), "--out", str(tmp_path),
-                          "--set", "simulation.stop_time=1", "--output-variables", "plant.x[*", "controller.u*",
+                          "--set", "simulation.stop_time=1", "--set", "metrics.after=0.5", "--output-variables", "plant.x[*", "controller.u*",
                           "--output-interval", "0.1", "--format", "mat", "--no-plots"],
                          cwd=ROOT, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
@@ -121,7 +121,7 @@ def test_the_command_line_chooses_variables_interval_and_format(tmp_path: Path):
     assert names[:5] == ["time", "plant.x[1]", "plant.x[2]", "plant.x[3]", "plant.x[4]"]
     assert "controller.u_unsat[2]" in names and data.shape == (11, len(names))
     quiet = subprocess.run([sys.executable, "-m", "cosim", "run", str(SCENARIOS / "paper.toml"), "--out",
-                            str(tmp_path / "q"), "--set", "simulation.stop_time=1", "--no-plots", "--quiet"],
+                            str(tmp_path / "q"), "--set", "simulation.stop_time=1", "--set", "metrics.after=0.5", "--no-plots", "--quiet"],
                            cwd=ROOT, capture_output=True, text=True)
     assert quiet.returncode == 0 and quiet.stderr == ""
 
