@@ -1,23 +1,22 @@
 """Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs on fmpy.
 
-The names below are imported on first use (PEP 562): `import cosim` and the
-CLI's --help cost no fmpy, NumPy or matplotlib."""
+The API is imported on first use (PEP 562), so that `python -m cosim` starts
+its command line, and its Ctrl-C handling, before numpy and fmpy are loaded."""
 from __future__ import annotations
 
 import importlib
 from typing import Any
 
-_HOME = {"Simulator": "master", "RunResult": "master", "RunMetrics": "metrics", "compute_metrics": "metrics",
-         "read_trajectory": "results", "read_units": "results", "load_scenario": "run", "run_scenario": "run",
-         "simulate": "run", "Scenario": "scenario", "ScenarioError": "scenario"}
-_RENAMED = {"compute_metrics": "compute"}
+_API = {"Simulator": "master", "RunResult": "master", "RunMetrics": "metrics", "compute_metrics": "metrics",
+        "load_scenario": "run", "run_scenario": "run", "simulate": "run", "Scenario": "scenario",
+        "ScenarioError": "scenario", "read_trajectory": "results", "read_units": "results"}
+_NAMES = {"compute_metrics": "compute"}
 
-__all__ = sorted(_HOME)
+__all__ = ["Simulator", "RunResult", "RunMetrics", "Scenario", "ScenarioError",
+           "compute_metrics", "load_scenario", "read_trajectory", "read_units", "run_scenario", "simulate"]
 
 
 def __getattr__(name: str) -> Any:
-    if name not in _HOME:
+    if name not in _API:
         raise AttributeError(f"module 'cosim' has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_HOME[name]}", __name__), _RENAMED.get(name, name))
-    globals()[name] = value
-    return value
+    return getattr(importlib.import_module(f".{_API[name]}", __name__), _NAMES.get(name, name))

@@ -20,9 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from fmpy import read_model_description
-
-from . import output, units
+from . import output, tomlfile, units
 
 COUPLINGS = ("gauss-seidel", "jacobi")
 FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
@@ -32,6 +30,9 @@ METRICS_KEYS = {"after", "band", "input_limit"}
 OVERRIDE_SECTIONS = {"plant", "controller", "simulation", "metrics", "output"}   # what --set may change
 RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
+MAX_STEPS = 10_000_000                    # communication points of one run: each is a row of the record
+FMI_INTEGER = (-2**31, 2**31 - 1)         # fmi2Integer is a C int
+MAX_DEPTH = 16                            # nesting of tables and arrays; a scenario needs 3, a campaign 4
 
 
 class ScenarioError(ValueError):
@@ -94,6 +95,7 @@ def _interface(path: str, mtime_ns: int) -> Interface:
     campaign parses a scenario per run, and a zip read + XML parse per run costs more than the check."""
     del mtime_ns  # part of the cache key only
     parameters, recorded = {}, set()
+    from fmpy import read_model_description   # here: the CLI's --help loads no fmpy
     read = read_model_description(path)
     for v in read.modelVariables:
         if v.causality == "parameter":
@@ -137,10 +139,18 @@ def _check_keys(source: str, where: str, table: dict[str, Any], allowed: set[str
             _fail(source, f"{where}{key}", _allowed(key, allowed))
 
 
+def _real(source: str, key: str, value: int | float) -> float:
+    """A TOML number as a float; an integer beyond the doubles is an error, not an OverflowError."""
+    try:
+        return float(value)
+    except OverflowError:
+        _fail(source, key, f"{str(value)[:12]}... ({len(str(value))} digits) is too large for a Real")
+
+
 def _number(source: str, key: str, value: Any, minimum: float | None = None, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f"must be a number, not {value!r}")
-    value = float(value)
+    value = _real(source, key, value)
     if not math.isfinite(value):
         _fail(source, key, f"must be finite, not {value}")
     if positive and value <= 0:
@@ -158,8 +168,12 @@ def _typed(source: str, key: str, info: ParameterInfo, value: Any) -> Any:
     if info.type == "Integer":
         if isinstance(value, bool) or not isinstance(value, int):
             _fail(source, key, f"is an Integer, not {value!r}")
+        if not FMI_INTEGER[0] <= value <= FMI_INTEGER[1]:   # it would wrap silently in the C int
+            _fail(source, key, f"{value} is outside the FMU's Integer range [{FMI_INTEGER[0]}, {FMI_INTEGER[1]}]")
     elif isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f"is a Real (a number), not {value!r}")
+    else:
+        value = _real(source, key, value)
     if not math.isfinite(value):
         _fail(source, key, f"must be finite, not {value}")
     if not info.min <= value <= info.max:
@@ -210,7 +224,7 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
             for i, x in enumerate(value):
                 if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0:
                     _fail(source, f"[metrics] {key}[{i + 1}]", f"must be a number > 0 (inf allowed), not {x!r}")
-                numbers.append(float(x))
+                numbers.append(_real(source, f"[metrics] {key}[{i + 1}]", x))
             setattr(config, key, numbers)
     return config
 
@@ -249,6 +263,11 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     step = _number(source, "[simulation] step", sim.get("step", 1e-3), positive=True)
     if stop <= start:
         _fail(source, "[simulation] stop_time", f"{stop} must be after start_time {start}")
+    if (stop - start) / step > MAX_STEPS:
+        _fail(source, "[simulation] step", f"{step:g} s over simulation.stop_time - simulation.start_time = "
+                                           f"{stop - start:g} s is {(stop - start) / step:.3g} steps; at most "
+                                           f"{MAX_STEPS:,} (every step is a row of the recorded trajectory): "
+                                           f"a larger step or a shorter run")
     if abs((stop - start) / step - round((stop - start) / step)) > 1e-6:
         _fail(source, "[simulation] step", f"{step} s must divide stop_time - start_time = {stop - start} s")
     coupling = sim.get("coupling", "gauss-seidel")
@@ -274,8 +293,10 @@ def parse_override(text: str) -> tuple[str, Any]:
     key, raw = (s.strip() for s in text.split("=", 1))
     try:
         value = tomllib.loads(f"v = {raw}")["v"]
-    except tomllib.TOMLDecodeError:
+    except (tomllib.TOMLDecodeError, RecursionError, ValueError):
         value = raw
+    if tomlfile.depth(value) > MAX_DEPTH:
+        raise ScenarioError(f"--set {text[:40]!r}...: arrays nested more than {MAX_DEPTH} deep")
     return key, value
 
 
@@ -290,18 +311,26 @@ def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any
                                 f"simulation.NAME, metrics.NAME or output.NAME")
         if section not in OVERRIDE_SECTIONS:
             raise ScenarioError(f"--set {text!r}: {_allowed(section, OVERRIDE_SECTIONS)}")
-        data.setdefault(section, {})[name] = value
+        if not isinstance(data.setdefault(section, {}), dict):
+            raise ScenarioError(f"--set {text!r}: the scenario's {section} is {data[section]!r}, "
+                                f"not a table [{section}]")
+        data[section][name] = value
     return data
 
 
+def check_metrics_window(scenario: Scenario) -> None:
+    """A metrics window that starts at or after the end of the run measures nothing: refused."""
+    after = scenario.metrics.after
+    if after >= scenario.stop_time:
+        _fail(scenario.source, "[metrics] after",
+              f"{after:g} s is not inside the run ({scenario.start_time:g} to simulation.stop_time = "
+              f"{scenario.stop_time:g} s): RMS, max |e| and rough(u) after it would measure nothing; "
+              f"set it below the stop time")
+
+
 def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:
-    """The file's tables; a missing file or bad TOML is one error naming the file."""
-    try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise error(f"{path}: no such {what} file") from None
-    except tomllib.TOMLDecodeError as problem:
-        raise error(f"{path}: not valid TOML: {problem}") from None
+    """The file's tables; a file that cannot be read, is not UTF-8 or is not TOML is one error naming it."""
+    return tomlfile.read(path, what, error, MAX_DEPTH)
 
 
 def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:

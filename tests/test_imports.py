@@ -38,7 +38,7 @@ def test_help_pulls_in_no_fmpy_or_numpy() -> None:
 def test_run_without_plots_pulls_in_no_matplotlib(tmp_path: Path) -> None:
     ensure_fmus()
     argv = ["run", "scenarios/paper.toml", "--out", str(tmp_path), "--no-plots", "--quiet",
-            "--set", "simulation.stop_time=0.1"]
+            "--set", "simulation.stop_time=0.1", "--set", "metrics.after=0.05"]
     loaded = loaded_after(f"import cosim.cli\nassert cosim.cli.main({json.dumps(argv)}) == 0")
     assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
     assert (tmp_path / "metrics.json").is_file()
