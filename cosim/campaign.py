@@ -93,7 +93,7 @@ def validate(campaign: Campaign, fmu_dir: Path | None = None) -> None:
             overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
             source = str(campaign.base)
             try:
-                sim.prepare(parse(apply_overrides(base_data, overrides), source, sim.fmus))
+                sim.prepare(parse(apply_overrides(base_data, overrides), source, sim.fmu_dir))
             except ScenarioError as error:
                 said = str(error).removeprefix(f"{source}: ").removeprefix("--set ")
                 raise CampaignError(f"{campaign.source}: {where} \"{key}\" = {toml_value(value)}: {said}") from None

@@ -97,7 +97,7 @@ def execute(task: Task) -> dict[str, Any]:
     metrics = dict.fromkeys(METRIC_COLUMNS, math.nan)
     try:
         sim = simulator(task.fmu_dir)
-        scenario = parse(apply_overrides(task.base_data, list(task.overrides)), task.base_source, sim.fmus)
+        scenario = parse(apply_overrides(task.base_data, list(task.overrides)), task.base_source, sim.fmu_dir)
         m = compute(sim.run(scenario))
         row.update(status=m.status, message=m.message, end_time=m.end_time)
         for ch in m.channels:

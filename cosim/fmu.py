@@ -1,23 +1,26 @@
 """One FMU, extracted once per process, instantiated once and reused (fmi2Reset).
 
-fmpy reads the modelDescription, extracts the archive and loads the shared
-library; this module keeps the instance, the importer's logger (so that an
-FMU's own sentences reach the caller) and the name -> value reference maps,
-and exposes the raw fmi2 function pointers to the stepping loop.
+cosim.interface reads the modelDescription; fmpy extracts the archive and
+instantiates it; this module keeps the instance, the importer's logger (so
+that an FMU's own sentences reach the caller) and the name -> value reference
+maps, and exposes the raw fmi2 functions the stepping loop calls through a
+small declared ctypes wrapper (Fmi2Functions), not through fmpy's internals.
 """
 from __future__ import annotations
 
 import ctypes
 import functools
 import os
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from fmpy import extract, read_model_description
+from fmpy import extract
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy import calloc, free
+
+from . import interface
+from .interface import Variable
 
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
@@ -33,18 +36,6 @@ class FMUError(RuntimeError):
         self.instance, self.function, self.status, self.messages = instance, function, status, messages
         said = " ".join(messages) if messages else "(the FMU logged no message)"
         super().__init__(f"{instance}: {function} returned {STATUS_NAMES[status]}: {said}")
-
-
-@dataclass(frozen=True)
-class Variable:
-    name: str
-    vr: int
-    type: str            # "Real", "Integer", "Boolean"
-    causality: str
-    variability: str
-    start: Any
-    unit: str
-    description: str
 
 
 # Each instance's messages go to its own list. The logger is cosimLogger of
@@ -94,6 +85,38 @@ def _extracted(path: str, mtime_ns: int) -> str:
     return extract(path)
 
 
+_C = ctypes
+_VR = _C.POINTER(_C.c_uint)
+# The fmi2 functions cosim calls, with their C signatures (fmi2Functions.h): fmi2Component is a pointer,
+# fmi2Boolean an int, fmi2Status an int (0 OK .. 4 Fatal).
+FMI2_SIGNATURES: dict[str, list[Any]] = {
+    "fmi2SetupExperiment": [_C.c_void_p, _C.c_int, _C.c_double, _C.c_double, _C.c_int, _C.c_double],
+    "fmi2EnterInitializationMode": [_C.c_void_p],
+    "fmi2ExitInitializationMode": [_C.c_void_p],
+    "fmi2Terminate": [_C.c_void_p],
+    "fmi2Reset": [_C.c_void_p],
+    "fmi2GetReal": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_double)],
+    "fmi2SetReal": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_double)],
+    "fmi2SetInteger": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_int)],
+    "fmi2SetBoolean": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_int)],
+    "fmi2DoStep": [_C.c_void_p, _C.c_double, _C.c_double, _C.c_int],
+    "fmi2GetBooleanStatus": [_C.c_void_p, _C.c_int, _C.POINTER(_C.c_int)],
+}
+FMI2_TERMINATED = 3   # fmi2StatusKind fmi2Terminated
+
+
+class Fmi2Functions(dict):
+    """The declared fmi2 entry points of one FMU's shared library, by name: status back, no checking."""
+
+    def __init__(self, library_path: str):
+        super().__init__()
+        library = ctypes.CDLL(library_path)   # the handle fmpy opened: dlopen returns the same library
+        for name, argtypes in FMI2_SIGNATURES.items():
+            function = getattr(library, name)
+            function.argtypes, function.restype = argtypes, ctypes.c_int
+            self[name] = function
+
+
 def fmu_path(name: str, fmu_dir: Path | None = None) -> Path:
     """Where build.py put the FMU of this model; a clear error if it is not built."""
     path = (fmu_dir or DEFAULT_FMU_DIR) / f"{name}.fmu"
@@ -108,23 +131,18 @@ class FMU:
     def __init__(self, path: Path, instance_name: str):
         self.path = Path(path)
         self.name = instance_name
-        self.model_description = read_model_description(str(self.path))
-        self.variables: dict[str, Variable] = {
-            v.name: Variable(v.name, v.valueReference, v.type, v.causality, v.variability, v.start,
-                             v.unit or "", v.description or "")
-            for v in self.model_description.modelVariables
-        }
+        self.interface = interface.read(self.path)
+        self.variables: dict[str, Variable] = self.interface.variables
         unzipdir = _extracted(str(self.path.resolve()), os.stat(self.path).st_mtime_ns)
         self.messages: list[str] = []
         self._callbacks = self._make_callbacks()
-        self.slave = FMU2Slave(guid=self.model_description.guid, unzipDirectory=unzipdir,
-                               modelIdentifier=self.model_description.coSimulation.modelIdentifier,
+        identifier = self.interface.model_identifier
+        self.slave = FMU2Slave(guid=self.interface.guid, unzipDirectory=unzipdir, modelIdentifier=identifier,
                                instanceName=instance_name)
         self.slave.instantiate(callbacks=self._callbacks)
         self.component = self.slave.component
-        self.raw = self.slave._functions  # the ctypes function pointers, no status checking
-        self.library_path = os.path.join(unzipdir, "binaries", "linux64",
-                                         self.model_description.coSimulation.modelIdentifier + ".so")
+        self.library_path = os.path.join(unzipdir, "binaries", "linux64", identifier + ".so")
+        self.raw = Fmi2Functions(self.library_path)
 
     # ---- logging
 
@@ -172,6 +190,12 @@ class FMU:
     def exit_initialization(self) -> None:
         self.call("fmi2ExitInitializationMode")
 
+    def terminated(self) -> bool:
+        """fmi2GetBooleanStatus(fmi2Terminated): the FMU says it cannot go on (e.g. the plant past Assumption 1)."""
+        value = ctypes.c_int(0)
+        status = self.raw["fmi2GetBooleanStatus"](self.component, FMI2_TERMINATED, ctypes.byref(value))
+        return status <= WARNING and bool(value.value)
+
     def free(self) -> None:
         if self.component is not None:
             self.slave.freeInstance()
@@ -201,13 +225,7 @@ class FMU:
 
     def parameter_values(self, overrides: dict[str, Any]) -> dict[str, Any]:
         """Every parameter's value in a run: its start value, or the scenario's."""
-        def typed(v: Variable) -> Any:
-            if v.type == "Boolean":
-                return str(v.start).lower() == "true"
-            return int(v.start) if v.type == "Integer" else float(v.start)
-        values = {n: typed(v) for n, v in self.variables.items() if v.causality == "parameter"}
-        values.update(overrides)
-        return values
+        return {**self.interface.parameter_starts(), **overrides}
 
     def names(self, causalities: tuple[str, ...], type_: str = "Real") -> list[str]:
-        return [v.name for v in self.variables.values() if v.causality in causalities and v.type == type_]
+        return self.interface.names(causalities, type_)

@@ -1,6 +1,9 @@
-"""The co-simulation master: QuadrotorPlant and RiseController at a fixed step.
+"""The co-simulation master: the components of a system (cosim/system.py) at a fixed step.
 
-Couplings (scenario [simulation] coupling):
+The paper's system is QuadrotorPlant (plant) and RiseController (controller);
+any system of FMI 2.0 Co-Simulation FMUs runs the same way (cosim/schedule.py
+turns it into the calls of each exchange). For the paper's loop the couplings
+(scenario [simulation] coupling) read:
 
 - "gauss-seidel" (default, no step of delay): at each communication point t_k
   the plant's outputs x(t_k) go to the controller, whose output u(t_k) (it has
@@ -24,20 +27,33 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, fmu_path
-from .scenario import FMU_SECTIONS, Scenario, ScenarioError
+from . import schedule
+from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError
+from .scenario import Scenario, ScenarioError
+from .system import System, paper_system
 
 ProgressCallback = Callable[[int, int], None]
 CHUNK = 4000   # steps per call into the native loop, between progress updates
 
 
+class _Component(ctypes.Structure):
+    """Mirror of Component in cosim/native/cosim_loop.c."""
+    _fields_ = [("instance", ctypes.c_void_p), ("get", ctypes.c_void_p), ("set", ctypes.c_void_p),
+                ("step", ctypes.c_void_p)]
+
+
+class _Operation(ctypes.Structure):
+    """Mirror of Operation in cosim/native/cosim_loop.c."""
+    _fields_ = [("isSet", ctypes.c_int), ("component", ctypes.c_size_t), ("n", ctypes.c_size_t),
+                ("vr", ctypes.c_void_p), ("offset", ctypes.c_size_t), ("from_", ctypes.c_void_p),
+                ("staging", ctypes.c_void_p)]
+
+
 class _LoopSpec(ctypes.Structure):
     """Mirror of LoopSpec in cosim/native/cosim_loop.c."""
-    _fields_ = [(name, ctypes.c_void_p) for name in (
-        "plant", "controller", "plantGet", "controllerGet", "plantSet", "controllerSet", "plantStep",
-        "controllerStep", "plantOutputVr", "controllerInputVr", "plantInputVr", "plantVr", "controllerVr")] + \
-        [("plantN", ctypes.c_size_t), ("controllerN", ctypes.c_size_t),
-         ("plantBuffer", ctypes.c_void_p), ("controllerBuffer", ctypes.c_void_p)]
+    _fields_ = [("nComponents", ctypes.c_size_t), ("components", ctypes.POINTER(_Component)),
+                ("nOperations", ctypes.c_size_t), ("operations", ctypes.POINTER(_Operation)),
+                ("width", ctypes.c_size_t), ("values", ctypes.c_void_p)]
 
 
 def _native_loop(path: Path = NATIVE_LIBRARY):
@@ -47,7 +63,7 @@ def _native_loop(path: Path = NATIVE_LIBRARY):
     function = ctypes.CDLL(str(path)).cosimLoop
     function.restype = ctypes.c_long
     function.argtypes = [ctypes.POINTER(_LoopSpec), ctypes.c_double, ctypes.c_double, ctypes.c_long,
-                         ctypes.c_long, ctypes.c_long, ctypes.c_int, ctypes.POINTER(ctypes.c_double),
+                         ctypes.c_long, ctypes.c_long, ctypes.POINTER(ctypes.c_double),
                          ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_int)]
     return function
 
@@ -55,12 +71,14 @@ def _native_loop(path: Path = NATIVE_LIBRARY):
 @dataclass
 class RunResult:
     scenario: Scenario
-    columns: list[str]          # "time", then "plant.NAME" and "controller.NAME"
+    columns: list[str]          # "time", then "COMPONENT.NAME" of every component, in the system's order
     data: np.ndarray            # one row per communication point reached
     status: str                 # "OK", "Discard" or "Error"
     message: str                # the FMU's sentence when status is not OK
     end_time: float             # the last time with valid values
-    parameters: dict[str, dict[str, Any]] = field(default_factory=dict)   # "plant"/"controller" -> every parameter's value
+    parameters: dict[str, dict[str, Any]] = field(default_factory=dict)   # component -> every parameter's value
+    failed: str = ""            # the component whose call ended the run ("exchange" for a get or set)
+    terminated: bool = False    # that component's fmi2GetBooleanStatus(fmi2Terminated) after it failed
 
     def column(self, name: str) -> np.ndarray:
         return self.data[:, self.columns.index(name)]
@@ -70,128 +88,147 @@ class RunResult:
         return self.data[:, 0]
 
 
-def _reals(fmu: FMU, names: list[str]) -> tuple[ctypes.Array, ctypes.Array]:
-    vrs = (ctypes.c_uint * len(names))(*[fmu.variable(n).vr for n in names])
-    return vrs, (ctypes.c_double * len(names))()
+def _address(x: Any) -> int:
+    return ctypes.cast(x, ctypes.c_void_p).value
+
+
+@dataclass
+class _Call:
+    """One scheduled call with its preallocated arguments."""
+    is_set: bool
+    component: int
+    vr: ctypes.Array
+    values: ctypes.Array            # a get's target (a view into the row), a set's staging
+    sources: np.ndarray | None      # a set's indices into the row
 
 
 class Loop:
-    """Preallocated buffers and raw calls for one run: no allocation per step."""
+    """Preallocated buffers and raw calls for one system: no allocation per step."""
 
-    def __init__(self, plant: FMU, controller: FMU):
-        self.plant, self.controller = plant, controller
-        dof = range(1, 5)
-        outputs = [f"x[{i}]" for i in dof] + [f"xdot[{i}]" for i in dof]
-        # Outputs first in each record buffer, so the exchange reads straight from it.
-        self.plant_names = outputs + [n for n in plant.names(("input", "local")) if n not in outputs]
-        self.controller_names = [f"u[{i}]" for i in dof] + \
-            [n for n in controller.names(("input", "local")) if not n.startswith("u[")]
-        self.p_vr, self.p_buf = _reals(plant, self.plant_names)
-        self.c_vr, self.c_buf = _reals(controller, self.controller_names)
-        self.p_out_vr = (ctypes.c_uint * 8)(*[plant.variable(n).vr for n in outputs])
-        self.p_out = (ctypes.c_double * 8).from_buffer(self.p_buf)
-        self.c_in_vr = (ctypes.c_uint * 8)(*[controller.variable(n).vr for n in outputs])
-        self.c_u = (ctypes.c_double * 4).from_buffer(self.c_buf)
-        self.p_u_vr = (ctypes.c_uint * 4)(*[plant.variable(f"u[{i}]").vr for i in dof])
-        self.p_view = np.ctypeslib.as_array(self.p_buf)
-        self.c_view = np.ctypeslib.as_array(self.c_buf)
-        self.columns = ["time"] + [f"plant.{n}" for n in self.plant_names] + \
-            [f"controller.{n}" for n in self.controller_names]
+    def __init__(self, system: System, fmus: dict[str, FMU], order: list[str]):
+        self.system, self.order = system, order
+        self.fmus = [fmus[c] for c in system.components]
+        self.layout = lay = schedule.layout(system)
+        self.columns = lay.columns()
+        self.row = (ctypes.c_double * max(lay.width, 1))()
+        self.view = np.ctypeslib.as_array(self.row)[:lay.width]
+        self.initial = [self._call(op) for op in schedule.initial_exchange(system, order, lay)]
+        self.calls: dict[bool, list[_Call]] = {}
+        for jacobi in (False, True):
+            self.calls[jacobi] = [self._call(op) for op in schedule.exchange(system, order, lay, jacobi)]
+
+    def _call(self, op: schedule.Get | schedule.Set) -> _Call:
+        fmu = self.fmus[op.component]
+        vr = (ctypes.c_uint * len(op.names))(*[fmu.variable(n).vr for n in op.names])
+        if isinstance(op, schedule.Set):
+            return _Call(True, op.component, vr, (ctypes.c_double * len(op.names))(),
+                         np.array(op.sources, dtype=np.uintp))
+        target = (ctypes.c_double * len(op.names)).from_buffer(self.row, op.offset * ctypes.sizeof(ctypes.c_double))
+        return _Call(False, op.component, vr, target, None)
 
     def exchange_initial(self) -> None:
-        """Plant outputs at t0 into the controller, in initialization mode (e2(0) is taken from them)."""
-        p, c = self.plant, self.controller
-        p.call("fmi2GetReal", self.p_out_vr, 8, self.p_out)
-        c.call("fmi2SetReal", self.c_in_vr, 8, self.p_out)
+        """In initialization mode: the gauss-seidel sweep of schedule.initial_exchange, statuses checked."""
+        for call in self.initial:
+            fmu = self.fmus[call.component]
+            if call.is_set:
+                np.take(self.view, call.sources, out=np.ctypeslib.as_array(call.values))
+                fmu.call("fmi2SetReal", call.vr, len(call.vr), call.values)
+            else:
+                fmu.call("fmi2GetReal", call.vr, len(call.vr), call.values)
 
-    def spec(self) -> _LoopSpec:
-        p, c = self.plant, self.controller
-        address = lambda x: ctypes.cast(x, ctypes.c_void_p).value
-        self._spec = _LoopSpec(
-            p.component, c.component,
-            address(p.raw["fmi2GetReal"]), address(c.raw["fmi2GetReal"]),
-            address(p.raw["fmi2SetReal"]), address(c.raw["fmi2SetReal"]),
-            address(p.raw["fmi2DoStep"]), address(c.raw["fmi2DoStep"]),
-            address(self.p_out_vr), address(self.c_in_vr), address(self.p_u_vr),
-            address(self.p_vr), address(self.c_vr), len(self.plant_names), len(self.controller_names),
-            address(self.p_buf), address(self.c_buf))
+    def spec(self, jacobi: bool) -> _LoopSpec:
+        calls = self.calls[jacobi]
+        self._components = (_Component * len(self.fmus))(*[
+            _Component(f.component, _address(f.raw["fmi2GetReal"]), _address(f.raw["fmi2SetReal"]),
+                       _address(f.raw["fmi2DoStep"])) for f in self.fmus])
+        self._operations = (_Operation * max(len(calls), 1))(*[
+            _Operation(int(c.is_set), c.component, len(c.vr), _address(c.vr),
+                       0 if c.is_set else (_address(c.values) - _address(self.row)) // ctypes.sizeof(ctypes.c_double),
+                       0 if c.sources is None else c.sources.ctypes.data, _address(c.values) if c.is_set else 0)
+            for c in calls])
+        self._spec = _LoopSpec(len(self.fmus), self._components, len(calls), self._operations,
+                               self.layout.width, _address(self.row))
         return self._spec
+
+    def _who(self, who: int) -> tuple[str, str]:
+        if who == 1:
+            return "exchange", "an exchange"
+        return self.fmus[who - 2].name, "fmi2DoStep"
 
     def run_native(self, native, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
                    progress: ProgressCallback | None) -> tuple[int, int, str, str]:
         """The same calls as run(), made by the C loop; bit-identical results."""
         assert record.flags.c_contiguous and record.dtype == np.float64
-        spec, status, who = self.spec(), ctypes.c_int(0), ctypes.c_int(0)
+        spec, status, who = self.spec(jacobi), ctypes.c_int(0), ctypes.c_int(0)
         data = record.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
         rows = 0
         for begin in range(0, n + 1, CHUNK):
-            rows = native(ctypes.byref(spec), t0, h, n, begin, min(begin + CHUNK, n + 1), int(jacobi),
+            rows = native(ctypes.byref(spec), t0, h, n, begin, min(begin + CHUNK, n + 1),
                           data, ctypes.byref(status), ctypes.byref(who))
             if status.value:
                 break
             if progress is not None:
                 progress(min(begin + CHUNK, n), n)
-        names = {0: "", 1: "exchange", 2: self.plant.name, 3: self.controller.name}
-        function = "" if not status.value else "fmi2DoStep" if who.value > 1 else "an exchange"
-        return rows, status.value, names[who.value], function
+        if not status.value:
+            return rows, 0, "", ""
+        return (rows, status.value, *self._who(who.value))
 
     def run(self, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
             progress: ProgressCallback | None) -> tuple[int, int, str, str]:
         """The reference path in Python: rows 0..k of record filled; returns
         (rows, status, failing instance, function)."""
-        p, c = self.plant, self.controller
-        pc, cc = p.component, c.component
-        p_get, p_set, p_step = p.raw["fmi2GetReal"], p.raw["fmi2SetReal"], p.raw["fmi2DoStep"]
-        c_get, c_set, c_step = c.raw["fmi2GetReal"], c.raw["fmi2SetReal"], c.raw["fmi2DoStep"]
-        p_vr, p_buf, p_n = self.p_vr, self.p_buf, len(self.plant_names)
-        c_vr, c_buf, c_n = self.c_vr, self.c_buf, len(self.controller_names)
-        p_out_vr, p_out, c_in_vr, c_u, p_u_vr = self.p_out_vr, self.p_out, self.c_in_vr, self.c_u, self.p_u_vr
-        ps, cs = slice(1, 1 + p_n), slice(1 + p_n, 1 + p_n + c_n)
-        p_view, c_view = self.p_view, self.c_view
+        instances = [f.component for f in self.fmus]
+        gets = [f.raw["fmi2GetReal"] for f in self.fmus]
+        sets = [f.raw["fmi2SetReal"] for f in self.fmus]
+        steps = [(f.component, f.raw["fmi2DoStep"]) for f in self.fmus]
+        view = self.view
+        calls = [(c.is_set, instances[c.component], (sets if c.is_set else gets)[c.component], c.vr, len(c.vr),
+                  c.values, c.sources, np.ctypeslib.as_array(c.values) if c.is_set else None)
+                 for c in self.calls[jacobi]]
         for k in range(n + 1):
             t = t0 + k * h
-            if jacobi:   # u(t_k) from the inputs of the previous exchange, then exchange
-                s = p_get(pc, p_out_vr, 8, p_out) | c_get(cc, c_vr, c_n, c_buf)
-                s |= p_set(pc, p_u_vr, 4, c_u) | c_set(cc, c_in_vr, 8, p_out)
-            else:        # x(t_k) -> controller -> u(t_k) -> plant
-                s = p_get(pc, p_out_vr, 8, p_out) | c_set(cc, c_in_vr, 8, p_out)
-                s |= c_get(cc, c_vr, c_n, c_buf) | p_set(pc, p_u_vr, 4, c_u)
-            s |= p_get(pc, p_vr, p_n, p_buf)
+            s = 0
+            for is_set, instance, function, vr, count, values, sources, staging in calls:
+                if is_set:
+                    np.take(view, sources, out=staging)
+                s |= function(instance, vr, count, values)
             if s > 1:
-                return k, 3, "exchange", "an exchange"   # as the C loop says: same message on both paths
+                return (k, 3, *self._who(1))   # as the C loop says: same message on both paths
             record[k, 0] = t
-            record[k, ps] = p_view
-            record[k, cs] = c_view
+            record[k, 1:] = view
             if k == n:
                 break
-            sp = p_step(pc, t, h, 1)
-            if sp > 1:
-                return k + 1, sp, p.name, "fmi2DoStep"
-            sc = c_step(cc, t, h, 1)
-            if sc > 1:
-                return k + 1, sc, c.name, "fmi2DoStep"
+            for index, (instance, step) in enumerate(steps):
+                st = step(instance, t, h, 1)
+                if st > 1:
+                    return (k + 1, st, *self._who(index + 2))
             if progress is not None and k % 2000 == 0:
                 progress(k, n)
         return n + 1, 0, "", ""
 
 
 class Simulator:
-    """Both FMUs, extracted and instantiated once, reused for every run."""
+    """The FMUs of the systems it runs, extracted and instantiated once, reused for every run (fmi2Reset)."""
 
     def __init__(self, fmu_dir: Path | None = None, native: bool | None = None):
-        """native: step in C (True), in Python (False), or in C when build.py built the loop (None)."""
+        """native: step in C (True), in Python (False), or in C when build.py built the loop (None).
+        fmu_dir: where the paper's system is built (it is checked here, so a missing build fails early)."""
         self.native = _native_loop() if native is not False else None
         if native and self.native is None:
             raise FileNotFoundError(f"{NATIVE_LIBRARY}: not found; build it with `python build.py`")
-        self.fmus = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
-        self.plant = FMU(self.fmus["plant"], "plant")
-        self.controller = FMU(self.fmus["controller"], "controller")
-        self.loop = Loop(self.plant, self.controller)
-        self._fresh = True
+        self.fmu_dir = fmu_dir
+        for path in paper_system(fmu_dir).components.values():
+            if not path.is_file():
+                raise FileNotFoundError(f"{path}: not found; build the FMUs first with `python build.py`")
+        self._instances: dict[tuple[str, Path], FMU] = {}
+        self._loops: dict[tuple, Loop] = {}
+        self._used: set[tuple[str, Path]] = set()
 
     def close(self) -> None:
-        self.plant.free()
-        self.controller.free()
+        for fmu in self._instances.values():
+            fmu.free()
+        self._instances.clear()
+        self._loops.clear()
 
     def __enter__(self) -> "Simulator":
         return self
@@ -199,19 +236,38 @@ class Simulator:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def prepare(self, scenario: Scenario) -> None:
-        """Reset, parameterise and initialise both FMUs; an FMU's refusal is a ScenarioError."""
-        pair = (("plant", self.plant), ("controller", self.controller))
-        if not self._fresh:   # whatever the last run left (a refusal mid-initialisation too)
-            for _, fmu in pair:
+    def fmus(self, system: System) -> dict[str, FMU]:
+        """One instance per (component name, FMU file), made on first use."""
+        out = {}
+        for name, path in system.components.items():
+            key = (name, Path(path).resolve())
+            if key not in self._instances:
+                self._instances[key] = FMU(path, name)
+            out[name] = self._instances[key]
+        return out
+
+    def loop(self, scenario: Scenario) -> Loop:
+        key = scenario.system.key()
+        if key not in self._loops:
+            self._loops[key] = Loop(scenario.system, self.fmus(scenario.system), scenario.order)
+        return self._loops[key]
+
+    def prepare(self, scenario: Scenario) -> Loop:
+        """Reset, parameterise and initialise every component; an FMU's refusal is a ScenarioError."""
+        loop = self.loop(scenario)
+        pairs = list(self.fmus(scenario.system).items())
+        for name, fmu in pairs:
+            key = (name, Path(fmu.path).resolve())
+            if key in self._used:   # whatever the last run left (a refusal mid-initialisation too)
                 fmu.reset()
-        self._fresh = False
-        for section, fmu in pair:
+            self._used.add(key)
+        for name, fmu in pairs:
             fmu.enter_initialization(scenario.start_time, scenario.stop_time)
-            self._as_scenario_error(scenario, section, fmu.set_values, scenario.parameters(section))
-        self.loop.exchange_initial()
-        for section, fmu in pair:
-            self._as_scenario_error(scenario, section, fmu.exit_initialization)
+            self._as_scenario_error(scenario, name, fmu.set_values, scenario.parameters(name))
+        loop.exchange_initial()
+        for name, fmu in pairs:
+            self._as_scenario_error(scenario, name, fmu.exit_initialization)
+        return loop
 
     @staticmethod
     def _as_scenario_error(scenario: Scenario, section: str, call: Callable[..., None], *args: Any) -> None:
@@ -221,27 +277,27 @@ class Simulator:
             raise ScenarioError(f"{scenario.source}: [{section}] {' '.join(error.messages)}") from None
 
     def run(self, scenario: Scenario, progress: ProgressCallback | None = None) -> RunResult:
-        self.prepare(scenario)
+        loop = self.prepare(scenario)
+        fmus = dict(zip(scenario.system.components, loop.fmus))
         n = scenario.steps
-        record = np.empty((n + 1, len(self.loop.columns)))
+        record = np.empty((n + 1, len(loop.columns)))
         args = (scenario.start_time, scenario.step, n, scenario.coupling == "jacobi", record, progress)
         if self.native is not None:
-            rows, status, who, function = self.loop.run_native(self.native, *args)
+            rows, status, who, function = loop.run_native(self.native, *args)
         else:
-            rows, status, who, function = self.loop.run(*args)
-        message = ""
+            rows, status, who, function = loop.run(*args)
+        message, terminated = "", False
         if status:
-            source = self.plant if who == "plant" else self.controller if who == "controller" else None
-            said = source.take_messages() if source else self.plant.take_messages() + self.controller.take_messages()
+            source = fmus.get(who)
+            said = source.take_messages() if source else [m for f in loop.fmus for m in f.take_messages()]
             message = " ".join(said) or f"{who}: {function} returned {STATUS_NAMES[status]}"
-        for fmu in (self.plant, self.controller):
-            terminated = fmu.raw["fmi2Terminate"](fmu.component)
-            if terminated > 1 and not status:   # a run that ended well must also terminate well
-                status, message = terminated, " ".join(fmu.take_messages()) or f"{fmu.name}: fmi2Terminate failed"
+            terminated = source is not None and source.terminated()
+        for fmu in loop.fmus:
+            ended = fmu.raw["fmi2Terminate"](fmu.component)
+            if ended > 1 and not status:   # a run that ended well must also terminate well
+                status, message = ended, " ".join(fmu.take_messages()) or f"{fmu.name}: fmi2Terminate failed"
         data = record[:rows]
         end_time = float(data[-1, 0]) if rows else scenario.start_time
-        parameters = {"plant": self.plant.parameter_values(scenario.plant),
-                      "controller": self.controller.parameter_values(scenario.controller)}
-        return RunResult(scenario, self.loop.columns, data, "OK" if not status else STATUS_NAMES[status],
-                         message, end_time, parameters)
-
+        parameters = {name: fmu.parameter_values(scenario.parameters(name)) for name, fmu in fmus.items()}
+        return RunResult(scenario, loop.columns, data, "OK" if not status else STATUS_NAMES[status],
+                         message, end_time, parameters, who if status else "", terminated)

@@ -10,8 +10,7 @@ from . import metrics as metrics_
 from .master import RunResult, Simulator
 from .plots import plot_errors, plot_inputs, plot_rotors
 from .results import write_metrics, write_trajectory
-from .fmu import fmu_path
-from .scenario import FMU_SECTIONS, Scenario, load
+from .scenario import Scenario, load
 
 
 @dataclass
@@ -22,11 +21,12 @@ class RunOutput:
 
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
-    """A checked scenario; its parameter names are checked against the built FMUs' interfaces."""
-    if Path(path).suffix == ".ssp":   # an SSP 1.0 package (cosim.ssp)
+    """A checked scenario: a TOML file, or an SSP package (.ssp) or SystemStructureDescription (.ssd);
+    its system and parameter names are checked against the FMUs' interfaces."""
+    if Path(path).suffix in (".ssp", ".ssd"):   # SSP 1.0 (cosim.ssp)
         from . import ssp
         return ssp.load(path, overrides, fmu_dir)
-    return load(path, {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}, overrides)
+    return load(path, overrides, fmu_dir)
 
 
 def simulate(scenario: Scenario, simulator: Simulator | None = None, progress: bool = False) -> RunResult:

@@ -1,7 +1,11 @@
 """Scenario files (TOML): what one closed-loop run sets, checked before anything runs.
 
-A scenario names FMU parameters by their modelDescription names, either one
-element (``"b[2]" = 0.5``) or a whole array (``b = [0.8, 0.5, 0.7, 0.6]``).
+A scenario runs a system (cosim/system.py: the paper's plant and controller
+unless its [system] table names another). Each component has a table of its
+own, named after the component, in which the scenario sets that FMU's
+parameters (and inputs that no connection feeds) by their modelDescription
+names, either one element (``"b[2]" = 0.5``) or a whole array
+(``b = [0.8, 0.5, 0.7, 0.6]``).
 Every fault is one ScenarioError that names the file, the key and what is
 allowed. The physical checks (m > 0, ...) belong to the FMUs themselves: the
 master runs their initialisation before the first step and reports their
@@ -11,7 +15,6 @@ from __future__ import annotations
 
 import copy
 import difflib
-import functools
 import math
 import os
 import re
@@ -20,20 +23,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from fmpy import read_model_description
+from . import interface as interface_
+from . import system as system_
+from .errors import ScenarioError, SystemDescriptionError
+from .system import System
 
 COUPLINGS = ("gauss-seidel", "jacobi")
-FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
-TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics", "output"}
+FMU_SECTIONS = system_.PAPER_MODELS    # the paper's components: instance name -> model
+TOP_KEYS = {"name", "description", "simulation", "system", "metrics", "output"}   # and one table per component
 SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
 METRICS_KEYS = {"after", "band", "input_limit"}
 OUTPUT_KEYS = {"variables"}
 RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
-
-
-class ScenarioError(ValueError):
-    """A scenario that cannot run; the message names the file and the key."""
 
 
 @dataclass
@@ -52,17 +54,27 @@ class Scenario:
     stop_time: float
     step: float
     coupling: str
-    plant: dict[str, Any]            # modelDescription element name -> value
-    controller: dict[str, Any]
+    values: dict[str, dict[str, Any]]    # component -> {modelDescription element name: value}
     metrics: MetricsConfig
     variables: list[str] | None      # None: record every variable
+    system: System = field(default_factory=system_.paper_system)
+    order: list[str] = field(default_factory=list)   # the components in gauss-seidel order (system.order)
 
     @property
     def steps(self) -> int:
         return int(round((self.stop_time - self.start_time) / self.step))
 
-    def parameters(self, section: str) -> dict[str, Any]:
-        return self.plant if section == "plant" else self.controller
+    def parameters(self, component: str) -> dict[str, Any]:
+        return self.values.get(component, {})
+
+    @property
+    def plant(self) -> dict[str, Any]:
+        """The values of the component in the plant's role (metrics and Theorem 1 read it by this name)."""
+        return self.parameters("plant")
+
+    @property
+    def controller(self) -> dict[str, Any]:
+        return self.parameters("controller")
 
 
 @dataclass(frozen=True)
@@ -73,37 +85,15 @@ class ParameterInfo:
     max: float
 
 
-@dataclass(frozen=True)
-class Interface:
-    """What parse needs of one FMU's modelDescription, kept per process (see _interface)."""
-    parameters: dict[str, ParameterInfo]    # what a scenario may set, by element name
-    recorded: frozenset[str]                # the Real variables the master records
-
-
-@functools.cache
-def _interface(path: str, mtime_ns: int) -> Interface:
-    """Read one FMU's modelDescription once per process (and again only if the file changed): a
-    campaign parses a scenario per run, and a zip read + XML parse per run costs more than the check."""
-    del mtime_ns  # part of the cache key only
-    parameters, recorded = {}, set()
-    for v in read_model_description(path).modelVariables:
-        if v.causality == "parameter":
-            lo = float(v.min) if v.min is not None else -math.inf
-            hi = float(v.max) if v.max is not None else math.inf
-            parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi)
-        if v.type == "Real" and v.causality in RECORDED:
-            recorded.add(v.name)
-    return Interface(parameters, frozenset(recorded))
-
-
-def _read(fmu: Path) -> Interface:
-    """The cached interface, keyed by the file's mtime so that a rebuilt FMU is read again."""
-    return _interface(str(Path(fmu).resolve()), os.stat(fmu).st_mtime_ns)
+def _settable(path: Path) -> dict[str, ParameterInfo]:
+    """What a scenario may set on this FMU: its parameters and its inputs (those no connection feeds)."""
+    return {v.name: ParameterInfo(v.name, v.type, v.min, v.max)
+            for v in interface_.read(path).variables.values() if v.causality in ("parameter", "input")}
 
 
 def interface(fmu: Path) -> dict[str, ParameterInfo]:
-    """The parameters (element names) a scenario may set on this FMU (a copy: the cache stays intact)."""
-    return dict(_read(fmu).parameters)
+    """The parameters (element names) a scenario may set on this FMU."""
+    return {n: p for n, p in _settable(fmu).items() if interface_.read(fmu).variables[n].causality == "parameter"}
 
 
 def _fail(source: str, key: str, message: str) -> None:
@@ -200,26 +190,42 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
     return config
 
 
-def _variables(source: str, table: dict[str, Any], fmus: dict[str, Path]) -> list[str] | None:
+def _variables(source: str, table: dict[str, Any], system: System) -> list[str] | None:
     _check_keys(source, "[output] ", table, OUTPUT_KEYS)
     value = table.get("variables", "all")
     if value == "all":
         return None
     if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
-        _fail(source, "[output] variables", f"must be \"all\" or a list of \"plant.NAME\"/\"controller.NAME\", not {value!r}")
-    known = {f"{section}.{name}" for section, path in fmus.items() for name in _read(path).recorded}
+        _fail(source, "[output] variables", f"must be \"all\" or a list of \"COMPONENT.NAME\", not {value!r}")
+    known = {f"{c}.{name}" for c in system.components for name in system.interface(c).names(RECORDED)}
     for name in value:
         if name not in known:
             _fail(source, "[output] variables", f"{name!r} is not a recorded variable (the Real inputs, outputs "
-                                                f"and locals of either FMU); {_allowed(name, known)}")
+                                                f"and locals of a component); {_allowed(name, known)}")
     return value
 
 
-def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
-    """A checked Scenario from the TOML's tables; fmus maps 'plant'/'controller' to .fmu paths."""
-    _check_keys(source, "", data, TOP_KEYS)
+def _system(data: dict[str, Any], source: str, fmu_dir: Path | None) -> System:
+    if "system" not in data:
+        return system_.paper_system(fmu_dir)
+    return system_.from_table(data["system"], source, fmu_dir)
+
+
+def parse(data: dict[str, Any], source: str, fmu_dir: Path | None = None, system: System | None = None) -> Scenario:
+    """A checked Scenario from the TOML's tables. The system is `system`, or the one the tables name, or the
+    paper's; its model names are looked up in fmu_dir (build/fmus by default)."""
+    try:
+        system = system or _system(data, source, fmu_dir)
+        for component in system.components:
+            if not isinstance(data.get(component, {}), dict):
+                _fail(source, f"[{component}]", "must be a table")
+        _check_keys(source, "", data, TOP_KEYS | set(system.components))
+        values = {c: _flatten(source, c, data.get(c, {}), _settable(path)) for c, path in system.components.items()}
+        order = system_.check(system, source, values)
+    except (SystemDescriptionError, interface_.InterfaceError) as error:
+        raise ScenarioError(str(error)) from None
     sim = data.get("simulation", {})
-    for table_name in ("simulation", "plant", "controller", "metrics", "output"):
+    for table_name in ("simulation", "metrics", "output"):
         if not isinstance(data.get(table_name, {}), dict):
             _fail(source, f"[{table_name}]", "must be a table")
     _check_keys(source, "[simulation] ", sim, SIMULATION_KEYS)
@@ -233,7 +239,6 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     coupling = sim.get("coupling", "gauss-seidel")
     if coupling not in COUPLINGS:
         _fail(source, "[simulation] coupling", f"{coupling!r} is not one of {', '.join(COUPLINGS)}")
-    sections = {s: _flatten(source, s, data.get(s, {}), interface(fmus[s])) for s in FMU_SECTIONS}
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str) or not re.fullmatch(r"[\w.-]+", name):
         _fail(source, "name", f"must be a word (letters, digits, . _ -), not {name!r}")
@@ -241,9 +246,9 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     if not isinstance(description, str):
         _fail(source, "description", "must be a string")
     return Scenario(name=name, description=description, source=source, start_time=start, stop_time=stop,
-                    step=step, coupling=coupling, plant=sections["plant"], controller=sections["controller"],
+                    step=step, coupling=coupling, values=values,
                     metrics=_metrics(source, data.get("metrics", {})),
-                    variables=_variables(source, data.get("output", {}), fmus))
+                    variables=_variables(source, data.get("output", {}), system), system=system, order=order)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -259,17 +264,20 @@ def parse_override(text: str) -> tuple[str, Any]:
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
-    """A copy of the TOML tables with each --set applied to its section."""
+    """A copy of the TOML tables with each --set applied to its section (a component's, simulation or
+    metrics; whether a component of that name exists is parse's check, which knows the system)."""
     data = copy.deepcopy(data)
     for text in overrides:
         key, value = parse_override(text)
         section, _, name = key.partition(".")
         if not name:
-            raise ScenarioError(f"--set {text!r}: name the section: plant.NAME, controller.NAME, "
-                                f"simulation.NAME or metrics.NAME")
-        if section not in {"plant", "controller", "simulation", "metrics"}:
-            raise ScenarioError(f"--set {text!r}: {_allowed(section, {'plant', 'controller', 'simulation', 'metrics'})}")
-        data.setdefault(section, {})[name] = value
+            raise ScenarioError(f"--set {text!r}: name the section: COMPONENT.NAME (plant.NAME, "
+                                f"controller.NAME, ...), simulation.NAME or metrics.NAME")
+        if section in ("system", "output", "name", "description") or not re.fullmatch(r"[A-Za-z_]\w*", section):
+            raise ScenarioError(f"--set {text!r}: {section!r} is not a component, simulation or metrics")
+        if not isinstance(data.setdefault(section, {}), dict):
+            raise ScenarioError(f"--set {text!r}: [{section}] is not a table")
+        data[section][name] = value
     return data
 
 
@@ -283,6 +291,6 @@ def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError)
         raise error(f"{path}: not valid TOML: {problem}") from None
 
 
-def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:
+def load(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
     path = Path(path)
-    return parse(apply_overrides(read_toml(path, "scenario"), overrides or []), str(path), fmus)
+    return parse(apply_overrides(read_toml(path, "scenario"), overrides or []), str(path), fmu_dir)

@@ -1,59 +1,58 @@
-"""The closed loop as an SSP 1.0 package: write one (build.py: build/paper.ssp) and read one into a Scenario.
+"""A system as SSP 1.0: write a scenario's system into a package (build.py: build/paper.ssp), read one back.
 
-The package holds resources/QuadrotorPlant.fmu and resources/RiseController.fmu,
-SystemStructure.ssd with the components "plant" and "controller", the twelve
-connections (x, xdot to the controller; u back), one inline parameter set per
-component (name "paper") and DefaultExperiment start and stop times. libcosim
+The package holds resources/<Model>.fmu of every component and
+SystemStructure.ssd: one ssd:Component per component of the system, its
+connectors, one inline parameter set (name "paper") with the scenario's
+values, every connection, and a DefaultExperiment with the start and stop
+times, the step (OSP's FixedStepAlgorithm annotation, which libcosim reads, and
+OMSimulator's FixedStepMaster) and cosim's coupling (gauss-seidel or jacobi, an
+annotation of ours: SSP has no field for it). libcosim
 (CosimExecution.from_ssp_file) and Ecos (EcosSimulation(ssp_path=...)) load it
-as it is; `python -m cosim run build/paper.ssp` reads it here. Reading checks
-every component, connection and parameter against the FMUs' modelDescriptions
-and raises a ScenarioError naming the first fault, before any step.
+as it is; `python -m cosim run build/paper.ssp` reads it here, with the FMUs
+inside the package, and a scenario's `[system] file = "x.ssp"` (or .ssd) takes
+its components and connections. Reading checks every component, connection
+and parameter against the FMUs' interfaces and raises a ScenarioError naming
+the first fault, before any step.
 """
 from __future__ import annotations
 
+import atexit
+import functools
+import os
+import shutil
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 from typing import Any
-from xml.sax.saxutils import escape
+from xml.sax.saxutils import escape, quoteattr
 
-from fmpy import read_model_description
-
-from .container import LOOP_CONNECTIONS, ContainerError, check_connection, load_components
-from .scenario import FMU_SECTIONS, Scenario, ScenarioError, apply_overrides, parse
+from . import interface
+from .errors import ScenarioError
+from .scenario import Scenario, apply_overrides, parse
+from .system import Connection, System
 
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
       "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
-SSC_TYPES = {"Real": "Real", "Integer": "Integer", "Boolean": "Boolean"}
+OSP = "http://opensimulationplatform.com/SSP/OSPAnnotations"
+OMS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+COSIM = "https://github.com/quadrotor-rise-fmu/cosim"     # our annotation: the coupling
 PARAMETER_SET = "paper"
 
 
-def _value(v, value) -> str:
-    if v.type == "Boolean":
-        return "true" if value else "false"
-    return str(int(value)) if v.type == "Integer" else repr(float(value))
+def resource(path: Path) -> str:
+    return f"resources/{Path(path).name}"
 
 
-def system_structure(scenario: Scenario, fmus: dict[str, Path], step: float | None = None) -> str:
-    components = load_components(fmus, "SSP")
-    for start_c, start_v, end_c, end_v in LOOP_CONNECTIONS:
-        check_connection(components, f"{start_c}.{start_v}", f"{end_c}.{end_v}", "SSP")
-    blocks = []
-    for section, model in FMU_SECTIONS.items():
-        variables = components[section].variables
-        connectors = []
-        for v in variables.values():
-            if v.causality in ("input", "output"):
-                connectors.append(f'          <ssd:Connector name="{escape(v.name)}" kind="{v.causality}">'
-                                  f'<ssc:{SSC_TYPES[v.type]}/></ssd:Connector>')
-        parameters = []
-        for name, value in scenario.parameters(section).items():
-            v = variables[name]
-            parameters.append(f'                  <ssv:Parameter name="{escape(name)}">'
-                              f'<ssv:{SSC_TYPES[v.type]} value="{_value(v, value)}"/></ssv:Parameter>')
-        blocks.append(f"""      <ssd:Component name="{section}" type="application/x-fmu-sharedlibrary" source="resources/{model}.fmu">
+def _component(system: System, name: str, values: dict[str, Any]) -> str:
+    iface = system.interface(name)
+    connectors = [f'          <ssd:Connector name={quoteattr(v.name)} kind="{v.causality}"><ssc:{v.type}/></ssd:Connector>'
+                  for v in iface.variables.values() if v.causality in ("input", "output")]
+    parameters = [f'                  <ssv:Parameter name={quoteattr(n)}>'
+                  f'<ssv:{iface.variables[n].type} value="{interface.text(iface.variables[n].type, x)}"/></ssv:Parameter>'
+                  for n, x in values.items()]
+    return f"""      <ssd:Component name={quoteattr(name)} type="application/x-fmu-sharedlibrary" source="{resource(system.components[name])}">
         <ssd:Connectors>
 {chr(10).join(connectors)}
         </ssd:Connectors>
@@ -68,16 +67,23 @@ def system_structure(scenario: Scenario, fmus: dict[str, Path], step: float | No
             </ssd:ParameterValues>
           </ssd:ParameterBinding>
         </ssd:ParameterBindings>
-      </ssd:Component>""")
+      </ssd:Component>"""
+
+
+def system_structure(scenario: Scenario, step: float | None = None) -> str:
+    """SystemStructure.ssd of the scenario's system and values."""
+    system = scenario.system
+    blocks = [_component(system, name, scenario.parameters(name)) for name in system.components]
     connections = "\n".join(
-        f'      <ssd:Connection startElement="{a}" startConnector="{b}" endElement="{c}" endConnector="{d}"/>'
-        for a, b, c, d in LOOP_CONNECTIONS)
+        f'      <ssd:Connection startElement="{a}" startConnector={quoteattr(b)} endElement="{c}" endConnector={quoteattr(d)}/>'
+        for a, b, c, d in (x.parts for x in system.connections))
     step = scenario.step if step is None else step
+    models = " and ".join(system.interface(n).model_name for n in system.components)
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="{NS['ssd']}" xmlns:ssc="{NS['ssc']}" xmlns:ssv="{NS['ssv']}"
-    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations"
-    version="1.0" name="{escape(scenario.name)}" description="{escape(scenario.description)}">
-  <ssd:System name="ClosedLoop" description="QuadrotorPlant and RiseController in closed loop">
+    xmlns:osp="{OSP}" xmlns:oms="{OMS}" xmlns:cosim="{COSIM}"
+    version="1.0" name={quoteattr(scenario.name)} description={quoteattr(scenario.description)}>
+  <ssd:System name={quoteattr(system.name)} description="{escape(models)}">
     <ssd:Elements>
 {chr(10).join(blocks)}
     </ssd:Elements>
@@ -90,28 +96,33 @@ def system_structure(scenario: Scenario, fmus: dict[str, Path], step: float | No
       <ssc:Annotation type="com.opensimulationplatform">
         <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step!r}"/></osp:Algorithm>
       </ssc:Annotation>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" stepSize="{step!r}"/></oms:SimulationInformation></oms:Annotations>
+      </ssc:Annotation>
+      <ssc:Annotation type="cosim">
+        <cosim:Coupling kind="{scenario.coupling}"/>
+      </ssc:Annotation>
     </ssd:Annotations>
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 """
 
 
-def write_ssp(scenario: Scenario, fmus: dict[str, Path], target: Path) -> Path:
-    """target.ssp with both FMUs inside, the loop's connections and the scenario's parameters."""
-    ssd = system_structure(scenario, fmus)
+def write_ssp(scenario: Scenario, target: Path) -> Path:
+    """target.ssp with every component's FMU inside, the connections and the scenario's values."""
+    ssd = system_structure(scenario)
     target.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as archive:
         archive.writestr("SystemStructure.ssd", ssd)
-        for section, model in FMU_SECTIONS.items():
-            archive.write(fmus[section], f"resources/{model}.fmu")
+        for path in dict.fromkeys(scenario.system.components.values()):
+            archive.write(path, resource(path))
     return target
 
 
 def build_paper_ssp(fmu_dir: Path, scenario_path: Path, target: Path) -> Path:
     """build.py: the paper's scenario as an SSP."""
     from .scenario import load
-    fmus = {s: fmu_dir / f"{m}.fmu" for s, m in FMU_SECTIONS.items()}
-    return write_ssp(load(scenario_path, fmus), fmus, target)
+    return write_ssp(load(scenario_path, fmu_dir=fmu_dir), target)
 
 
 # ------------------------------------------------------------------ reading
@@ -120,109 +131,126 @@ def _fail(source: str, message: str) -> None:
     raise ScenarioError(f"{source}: {message}")
 
 
-def _typed_value(element: ET.Element) -> Any:
-    for kind in ("Real", "Integer", "Boolean"):
+def _typed_value(element: ET.Element) -> tuple[str | None, Any]:
+    for kind in interface.TYPES:
         node = element.find(f"ssv:{kind}", NS)
         if node is not None:
-            text = node.get("value", "")
-            return kind, (float(text) if kind == "Real" else int(text) if kind == "Integer" else text == "true")
+            return kind, interface.typed(kind, node.get("value", ""))
     return None, None
 
 
-def read_ssd(source: str, root: ET.Element, folder: Path, fmu_dir: Path | None = None) -> tuple[dict, dict]:
-    """(TOML-like scenario tables, {section: fmu path}) from a parsed SystemStructure.ssd."""
-    system = root.find("ssd:System", NS)
-    if system is None:
-        _fail(source, "SystemStructure.ssd has no ssd:System")
-    elements = system.findall("ssd:Elements/ssd:Component", NS)
-    by_name = {c.get("name"): c for c in elements}
-    for section in FMU_SECTIONS:
-        if section not in by_name:
-            _fail(source, f"component {section!r} is missing (components: {', '.join(by_name) or 'none'})")
-    for name in by_name:
-        if name not in FMU_SECTIONS:
-            _fail(source, f"component {name!r}: only 'plant' and 'controller' are supported")
-    fmus = {}
-    for section, element in by_name.items():
-        relative = element.get("source", "")
-        path = (folder / relative).resolve()
-        if not relative or not path.is_file():
-            _fail(source, f"component {section!r}: its FMU {relative!r} is not in the package")
-        fmus[section] = path
+@functools.cache
+def _unpacked(path: str, mtime_ns: int) -> Path:
+    """An .ssp extracted once per process (its FMUs are run from there), removed at exit."""
+    del mtime_ns  # part of the cache key only
+    folder = Path(tempfile.mkdtemp(prefix="cosim-ssp-"))
+    atexit.register(shutil.rmtree, folder, True)
     try:
-        components = load_components(fmus, source)
-        for c in system.findall("ssd:Connections/ssd:Connection", NS):
-            start = f"{c.get('startElement')}.{c.get('startConnector')}"
-            end = f"{c.get('endElement')}.{c.get('endConnector')}"
-            check_connection(components, start, end, source)
-    except ContainerError as error:
-        raise ScenarioError(str(error)) from None
-    found = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-             for c in system.findall("ssd:Connections/ssd:Connection", NS)}
-    missing = [f"{a}.{b} -> {c}.{d}" for a, b, c, d in LOOP_CONNECTIONS if (a, b, c, d) not in found]
-    if missing:
-        _fail(source, f"the loop needs the connection {missing[0]} (cosim couples only the closed loop)")
-    data: dict[str, Any] = {"name": Path(source).stem, "description": root.get("description", ""),
-                            "simulation": {}, "plant": {}, "controller": {}}
-    for section, element in by_name.items():
-        variables = components[section].variables
-        for p in element.findall("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/"
-                                 "ssv:ParameterSet/ssv:Parameters/ssv:Parameter", NS):
-            name = p.get("name")
-            kind, value = _typed_value(p)
-            if name not in variables:
-                _fail(source, f"component {section!r}: parameter {name!r}: "
-                              f"{fmus[section].name} has no variable of that name")
-            if kind != variables[name].type:
-                _fail(source, f"component {section!r}: parameter {name!r}: mismatched types, the SSP gives "
-                              f"{kind} and {fmus[section].name} declares {variables[name].type}")
-            data[section][name] = value
-    experiment = root.find("ssd:DefaultExperiment", NS)
-    if experiment is not None:
-        for key, attr in (("start_time", "startTime"), ("stop_time", "stopTime")):
-            if experiment.get(attr) is not None:
-                data["simulation"][key] = float(experiment.get(attr))
-        fixed = experiment.find(".//{http://opensimulationplatform.com/SSP/OSPAnnotations}FixedStepAlgorithm")
-        if fixed is not None and fixed.get("baseStepSize"):
-            data["simulation"]["step"] = float(fixed.get("baseStepSize"))
-    return data, fmus
+        with zipfile.ZipFile(path) as archive:
+            archive.extractall(folder)
+    except zipfile.BadZipFile:
+        raise ScenarioError(f"{path}: not an SSP package (not a zip archive)") from None
+    return folder
 
 
-def _same_fmu(a: Path, b: Path) -> bool:
-    return read_model_description(str(a)).guid == read_model_description(str(b)).guid
-
-
-def load(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
-    """A checked Scenario from an .ssp (or an unpacked SSP folder) for cosim's master.
-
-    The master steps the FMUs of fmu_dir (build/fmus); each FMU in the package
-    must be the same build (same GUID), or the run would not be the SSP's."""
-    from .fmu import fmu_path
-    path = Path(path)
-    source = str(path)
+def _document(path: Path) -> tuple[ET.Element, Path]:
+    """The parsed SystemStructure.ssd of an .ssp, an unpacked SSP folder or a bare .ssd, and its folder."""
     if not path.exists():
         raise ScenarioError(f"{path}: no such SSP file")
-    with tempfile.TemporaryDirectory(prefix="cosim-ssp-") as tmp:
-        folder = Path(tmp)
-        if path.is_dir():
-            folder = path
-        else:
-            try:
-                with zipfile.ZipFile(path) as archive:
-                    archive.extractall(folder)
-            except zipfile.BadZipFile:
-                raise ScenarioError(f"{path}: not an SSP package (not a zip archive)") from None
+    if path.suffix == ".ssd" and path.is_file():
+        ssd = path
+    else:
+        folder = path if path.is_dir() else _unpacked(str(path.resolve()), os.stat(path).st_mtime_ns)
         ssd = folder / "SystemStructure.ssd"
         if not ssd.is_file():
             raise ScenarioError(f"{path}: SystemStructure.ssd is missing")
+    try:
+        return ET.parse(ssd).getroot(), ssd.parent
+    except ET.ParseError as error:
+        raise ScenarioError(f"{path}: SystemStructure.ssd is not well-formed XML: {error}") from None
+
+
+def _elements(source: str, root: ET.Element) -> tuple[ET.Element, list[ET.Element]]:
+    system = root.find("ssd:System", NS)
+    if system is None:
+        _fail(source, "SystemStructure.ssd has no ssd:System")
+    return system, system.findall("ssd:Elements/ssd:Component", NS)
+
+
+def _system(source: str, root: ET.Element, folder: Path) -> System:
+    system, elements = _elements(source, root)
+    components = {}
+    for element in elements:
+        name, relative = element.get("name", ""), element.get("source", "")
+        path = (folder / relative).resolve()
+        if not relative or not path.is_file():
+            _fail(source, f"component {name!r}: its FMU {relative!r} is not in the package")
+        components[name] = path
+    connections = tuple(Connection(f"{c.get('startElement')}.{c.get('startConnector')}",
+                                   f"{c.get('endElement')}.{c.get('endConnector')}")
+                        for c in system.findall("ssd:Connections/ssd:Connection", NS))
+    return System(system.get("name", Path(source).stem), components, connections)
+
+
+def read_system(path: str | Path, fmu_dir: Path | None = None) -> System:
+    """The components and connections of an .ssp, an unpacked SSP folder or an .ssd (checked by the caller)."""
+    del fmu_dir  # an SSP names its own FMUs
+    path = Path(path)
+    root, folder = _document(path)
+    return _system(str(path), root, folder)
+
+
+def _values(source: str, system: System, elements: list[ET.Element]) -> dict[str, dict[str, Any]]:
+    values: dict[str, dict[str, Any]] = {}
+    for element in elements:
+        name = element.get("name", "")
+        variables = system.interface(name).variables
+        fmu = system.components[name].name
+        values[name] = {}
+        for p in element.findall("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/"
+                                 "ssv:ParameterSet/ssv:Parameters/ssv:Parameter", NS):
+            pname = p.get("name")
+            kind, value = _typed_value(p)
+            if pname not in variables:
+                _fail(source, f"component {name!r}: parameter {pname!r}: {fmu} has no variable of that name")
+            if kind != variables[pname].type:
+                _fail(source, f"component {name!r}: parameter {pname!r}: mismatched types, the SSP gives "
+                              f"{kind} and {fmu} declares {variables[pname].type}")
+            values[name][pname] = value
+    return values
+
+
+def _experiment(root: ET.Element) -> dict[str, Any]:
+    simulation: dict[str, Any] = {}
+    experiment = root.find("ssd:DefaultExperiment", NS)
+    if experiment is None:
+        return simulation
+    for key, attr in (("start_time", "startTime"), ("stop_time", "stopTime")):
+        if experiment.get(attr) is not None:
+            simulation[key] = float(experiment.get(attr))
+    fixed = experiment.find(f".//{{{OSP}}}FixedStepAlgorithm")
+    if fixed is not None and fixed.get("baseStepSize"):
+        simulation["step"] = float(fixed.get("baseStepSize"))
+    coupling = experiment.find(f".//{{{COSIM}}}Coupling")
+    if coupling is not None:
+        simulation["coupling"] = coupling.get("kind", "")
+    return simulation
+
+
+def load(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
+    """A checked Scenario from an .ssp, an unpacked SSP folder or an .ssd: its system, its parameter set,
+    its experiment (times, step, coupling); the FMUs it names are the ones that run."""
+    del fmu_dir  # an SSP names its own FMUs
+    path = Path(path)
+    source = str(path)
+    root, folder = _document(path)
+    system = _system(source, root, folder)
+    for name, fmu in system.components.items():
         try:
-            root = ET.parse(ssd).getroot()
-        except ET.ParseError as error:
-            raise ScenarioError(f"{path}: SystemStructure.ssd is not well-formed XML: {error}") from None
-        data, fmus = read_ssd(source, root, folder)
-        ours = {s: fmu_path(m, fmu_dir) for s, m in FMU_SECTIONS.items()}
-        for section in FMU_SECTIONS:
-            if not _same_fmu(fmus[section], ours[section]):
-                raise ScenarioError(f"{path}: component {section!r}: its FMU is not the build in "
-                                    f"{ours[section].parent} (another GUID); rebuild both with build.py")
-        return parse(apply_overrides(data, overrides or []), source, ours)
+            interface.read(fmu)
+        except interface.InterfaceError as error:
+            _fail(source, f"component {name!r}: {error}")
+    _, elements = _elements(source, root)
+    data: dict[str, Any] = {"name": path.stem, "description": root.get("description", ""),
+                            "simulation": _experiment(root), **_values(source, system, elements)}
+    return parse(apply_overrides(data, overrides or []), source, system=system)

@@ -51,12 +51,18 @@ def verify_scenario(scenario: Scenario, simulator: Simulator | None = None) -> V
     external = result.parameters["controller"]["reference"] == 1
     report = theorem.verify(scenario.plant, scenario.controller, scenario.stop_time - scenario.start_time, t, x,
                             x_d if external else None, x_d_dot if external else None)
-    if "Assumption 1 violated" in result.message:
+    if plant_left_the_model(result):
         # The plant keeps its last valid state, so the rows never show the violation: its Discard does.
         report = replace(report, assumptions=[
             replace(a, holds=False, note="violated during the run (the plant's Discard, below)") if a.name == "Assumption 1" else a
             for a in report.assumptions])
     return Verification(scenario, report, result.status, result.message, outside_the_model(result.parameters))
+
+
+def plant_left_the_model(result: RunResult) -> bool:
+    """SPEC Assumption 1 broken during the run, as the plant reports it through FMI: its doStep returned
+    Discard and it says fmi2Terminated (it stops at its last valid state), not by the text of its message."""
+    return result.status == "Discard" and result.failed == "plant" and result.terminated
 
 
 def outside_the_model(parameters: dict[str, dict]) -> list[str]:

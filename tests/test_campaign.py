@@ -17,6 +17,7 @@ import pandas as pd
 import pytest
 
 import cosim.campaign_tasks
+import cosim.interface
 import cosim.scenario
 from cosim import campaign_table, metrics, text, verify
 from cosim.campaign import _connect, load_campaign, prepare_output, run_campaign, tasks
@@ -304,12 +305,12 @@ def test_a_scenario_reads_each_fmu_description_once(tmp_path: Path, monkeypatch:
     for path in fmus.values():
         shutil.copy(DEFAULT_FMU_DIR / path.name, path)
     reads: list[str] = []
-    real = cosim.scenario.read_model_description
-    monkeypatch.setattr(cosim.scenario, "read_model_description", lambda p: reads.append(p) or real(p))
+    real = cosim.interface._parse
+    monkeypatch.setattr(cosim.interface, "_parse", lambda p, xml: reads.append(str(p)) or real(p, xml))
     data = tomllib.loads((SCENARIOS / "paper.toml").read_text()) | {"output": {"variables": ["plant.x[1]"]}}
     for _ in range(3):
-        scenario = parse(data, "paper.toml", fmus)
+        scenario = parse(data, "paper.toml", tmp_path)
     assert len(reads) == 2 and scenario.variables == ["plant.x[1]"]
     os.utime(fmus["plant"], ns=(0, os.stat(fmus["plant"]).st_mtime_ns + 1))   # rebuilt: read again
-    parse(data, "paper.toml", fmus)
+    parse(data, "paper.toml", tmp_path)
     assert len(reads) == 3 and reads[-1] == str(fmus["plant"].resolve())

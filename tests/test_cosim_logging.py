@@ -14,7 +14,7 @@ from cosim_support import ensure_fmus, scenario
 def test_messages_are_routed_per_instance_even_after_another_importer_registers():
     ensure_fmus()
     with Simulator() as first, Simulator() as second:
-        path = str(first.fmus["plant"])
+        path = str(scenario("paper").system.components["plant"])
         md = read_model_description(path)
         other = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier="QuadrotorPlant",
                           instanceName="someone-else")
@@ -24,7 +24,8 @@ def test_messages_are_routed_per_instance_even_after_another_importer_registers(
                 first.prepare(scenario("paper", "plant.m=-1"))
             with pytest.raises(ScenarioError, match=r"\[controller\] Parameter k1\[2\] = 0"):
                 second.prepare(scenario("paper", "controller.k1[2]=0"))
-            assert first.controller.messages == [] and second.plant.messages == []
+            assert first.fmus(scenario("paper").system)["controller"].messages == []
+            assert second.fmus(scenario("paper").system)["plant"].messages == []
         finally:
             other.freeInstance()
 

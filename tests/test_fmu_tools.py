@@ -61,8 +61,7 @@ def test_vdmcheck_reports_a_broken_model_description(vdm_home, three_fmus, tmp_p
 
 
 def run_paper(fmu_dir: Path, stop: float = 10.0) -> np.ndarray:
-    fmus = {"plant": fmu_dir / "QuadrotorPlant.fmu", "controller": fmu_dir / "RiseController.fmu"}
-    scenario = load(PAPER, fmus, [f"simulation.stop_time={stop}"])
+    scenario = load(PAPER, [f"simulation.stop_time={stop}"], fmu_dir)
     with Simulator(fmu_dir, native=False) as sim:
         result = sim.run(scenario)
     assert result.status == "OK", result.message

@@ -42,11 +42,8 @@ def built(fmu_dir: Path, tmp_path_factory) -> dict[str, Path]:
 
 
 def master(fmu_dir: Path, coupling: str, stop: float | None = None) -> np.ndarray:
-    fmus = {"plant": fmu_dir / "QuadrotorPlant.fmu", "controller": fmu_dir / "RiseController.fmu"}
     overrides = [f'simulation.coupling="{coupling}"'] + ([f"simulation.stop_time={stop}"] if stop else [])
-    from cosim.scenario import apply_overrides, parse
-    import tomllib
-    scenario = parse(apply_overrides(tomllib.loads(PAPER.read_text()), overrides), str(PAPER), fmus)
+    scenario = load(PAPER, overrides, fmu_dir)
     with Simulator(fmu_dir) as sim:
         result = sim.run(scenario)
     assert result.status == "OK", result.message
@@ -148,9 +145,8 @@ def test_ecos_runs_the_ssp_as_the_jacobi_master(built, fmu_dir, tmp_path):
 
 def test_cosim_reads_the_ssp_as_the_toml_scenario(built, fmu_dir):
     from_ssp = ssp_module.load(built["ssp"], fmu_dir=fmu_dir)
-    fmus = {"plant": built["plant"], "controller": built["controller"]}
-    from_toml = load(PAPER, fmus)
-    for key in ("start_time", "stop_time", "step", "coupling", "plant", "controller"):
+    from_toml = load(PAPER, fmu_dir=fmu_dir)
+    for key in ("start_time", "stop_time", "step", "coupling", "values", "order"):
         assert getattr(from_ssp, key) == getattr(from_toml, key), key
 
 

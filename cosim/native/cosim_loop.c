@@ -1,9 +1,10 @@
 // The master's stepping loop in C, over the FMUs' own fmi2 function pointers.
-// fmpy loads, instantiates and parameterises the FMUs; cosim/master.py hands
-// this loop the components, the function pointers and its preallocated
-// buffers, and it makes exactly the calls of the Python reference loop
-// (Loop.run in master.py), in the same order with the same arguments, so
-// that both paths give bit-identical trajectories.
+// fmpy loads and instantiates the FMUs; cosim/master.py parameterises them,
+// turns the system (cosim/system.py: any number of components and
+// connections) into a schedule of get and set operations, and hands this loop
+// the components, the schedule and its preallocated buffers. The loop makes
+// exactly the calls of the Python reference loop (Loop.run in master.py), in
+// the same order with the same arguments, so both give bit-identical results.
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -13,79 +14,89 @@ typedef int (*SetRealFunction)(void *, const unsigned *, size_t, const double *)
 typedef int (*DoStepFunction)(void *, double, double, int);
 
 typedef struct {
-    void *plant, *controller;
-    GetRealFunction plantGet, controllerGet;
-    SetRealFunction plantSet, controllerSet;
-    DoStepFunction plantStep, controllerStep;
-    const unsigned *plantOutputVr;      // 8: x, xdot
-    const unsigned *controllerInputVr;  // 8: x, xdot
-    const unsigned *plantInputVr;       // 4: u
-    const unsigned *plantVr;            // plantN: outputs first
-    const unsigned *controllerVr;       // controllerN: u first
-    size_t plantN, controllerN;
-    double *plantBuffer, *controllerBuffer;
+    void *instance;
+    GetRealFunction get;
+    SetRealFunction set;
+    DoStepFunction step;
+} Component;
+
+// One call of an exchange. A get reads n values into values[offset..];
+// a set first gathers values[from[j]] into staging, then sets them.
+typedef struct {
+    int isSet;
+    size_t component;
+    size_t n;
+    const unsigned *vr;
+    size_t offset;
+    const size_t *from;
+    double *staging;
+} Operation;
+
+typedef struct {
+    size_t nComponents;
+    const Component *components;
+    size_t nOperations;
+    const Operation *operations;
+    size_t width;       // values per row, time aside
+    double *values;     // the current values of every recorded variable, component by component
 } LoopSpec;
 
-enum { WHO_NONE = 0, WHO_EXCHANGE = 1, WHO_PLANT = 2, WHO_CONTROLLER = 3 };
+enum { WHO_NONE = 0, WHO_EXCHANGE = 1, WHO_FIRST_COMPONENT = 2 };
+
+// One exchange at t_k: runs the schedule, returns the OR of the statuses.
+static int exchange(const LoopSpec *s) {
+    int status = 0;
+    size_t i, j;
+    for (i = 0; i < s->nOperations; i++) {
+        const Operation *op = &s->operations[i];
+        const Component *c = &s->components[op->component];
+        if (op->isSet) {
+            for (j = 0; j < op->n; j++) op->staging[j] = s->values[op->from[j]];
+            status |= c->set(c->instance, op->vr, op->n, op->staging);
+        } else {
+            status |= c->get(c->instance, op->vr, op->n, s->values + op->offset);
+        }
+    }
+    return status;
+}
 
 static void copyRow(double *row, double t, const LoopSpec *s) {
     size_t i;
     row[0] = t;
-    for (i = 0; i < s->plantN; i++) row[1 + i] = s->plantBuffer[i];
-    for (i = 0; i < s->controllerN; i++) row[1 + s->plantN + i] = s->controllerBuffer[i];
-}
-
-// One exchange at t_k: fills the buffers, returns the OR of the statuses.
-static int exchange(const LoopSpec *s, int jacobi) {
-    int status;
-    if (jacobi) {
-        status = s->plantGet(s->plant, s->plantOutputVr, 8, s->plantBuffer)
-               | s->controllerGet(s->controller, s->controllerVr, s->controllerN, s->controllerBuffer);
-        status |= s->plantSet(s->plant, s->plantInputVr, 4, s->controllerBuffer)
-               | s->controllerSet(s->controller, s->controllerInputVr, 8, s->plantBuffer);
-    } else {
-        status = s->plantGet(s->plant, s->plantOutputVr, 8, s->plantBuffer)
-               | s->controllerSet(s->controller, s->controllerInputVr, 8, s->plantBuffer);
-        status |= s->controllerGet(s->controller, s->controllerVr, s->controllerN, s->controllerBuffer)
-               | s->plantSet(s->plant, s->plantInputVr, 4, s->controllerBuffer);
-    }
-    return status | s->plantGet(s->plant, s->plantVr, s->plantN, s->plantBuffer);
+    for (i = 0; i < s->width; i++) row[1 + i] = s->values[i];
 }
 
 // Communication points kBegin <= k < kEnd of a run of n steps (row n has no
 // doStep after it). Returns the number of rows written so far (k of the last
-// row + 1); *status and *who tell why it stopped early.
+// row + 1); *status and *who (WHO_FIRST_COMPONENT + the component's index)
+// tell why it stopped early.
 __attribute__((visibility("default")))
-long cosimLoop(const LoopSpec *s, double t0, double h, long n, long kBegin, long kEnd, int jacobi,
+long cosimLoop(const LoopSpec *s, double t0, double h, long n, long kBegin, long kEnd,
                double *record, int *status, int *who);
 
-long cosimLoop(const LoopSpec *s, double t0, double h, long n, long kBegin, long kEnd, int jacobi,
+long cosimLoop(const LoopSpec *s, double t0, double h, long n, long kBegin, long kEnd,
                double *record, int *status, int *who) {
-    const size_t width = 1 + s->plantN + s->controllerN;
     long k;
+    size_t c;
     *status = 0;
     *who = WHO_NONE;
     for (k = kBegin; k < kEnd && k <= n; k++) {
         const double t = t0 + (double)k * h;
-        int st;
-        if (exchange(s, jacobi) > 1) {
+        if (exchange(s) > 1) {
             *status = 3;
             *who = WHO_EXCHANGE;
             return k;
         }
-        copyRow(record + (size_t)k * width, t, s);
+        copyRow(record + (size_t)k * (1 + s->width), t, s);
         if (k == n) return n + 1;
-        st = s->plantStep(s->plant, t, h, 1);
-        if (st > 1) {
-            *status = st;
-            *who = WHO_PLANT;
-            return k + 1;
-        }
-        st = s->controllerStep(s->controller, t, h, 1);
-        if (st > 1) {
-            *status = st;
-            *who = WHO_CONTROLLER;
-            return k + 1;
+        for (c = 0; c < s->nComponents; c++) {
+            const Component *comp = &s->components[c];
+            const int st = comp->step(comp->instance, t, h, 1);
+            if (st > 1) {
+                *status = st;
+                *who = WHO_FIRST_COMPONENT + (int)c;
+                return k + 1;
+            }
         }
     }
     return k;

@@ -1,0 +1,10 @@
+"""The user-input errors of cosim, in one place so every module can raise them (the CLI exits 2)."""
+from __future__ import annotations
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot run; the message names the file and the key."""
+
+
+class SystemDescriptionError(ScenarioError):
+    """A system (components and connections) that cannot run; the message names the connection."""

@@ -1,0 +1,251 @@
+"""The system as data: which FMUs run (components) and how their variables are wired (connections).
+
+Written once here and read by everything that couples FMUs: the scenario parser
+(its sections are the components), the master and its C loop, the SSP writer
+and reader, the closed-loop FMU's generator, the importer scripts. The paper's
+loop is the default:
+
+    plant (QuadrotorPlant) --x, xdot--> controller (RiseController) --u--> plant
+
+A scenario names another system in its [system] table, TOML form:
+
+    [system]
+    components = { plant = "QuadrotorPlant", sensor = "my/Sensor.fmu", controller = "RiseController" }
+    connections = ["plant.x -> sensor.x_in", "plant.xdot -> sensor.xdot_in",
+                   "sensor.x -> controller.x", "sensor.xdot -> controller.xdot",
+                   "controller.u -> plant.u"]
+
+A component is a model built by build.py (a bare name: build/fmus/<Name>.fmu)
+or a path to an .fmu (relative to the scenario file). A connection between
+array names (x) connects them element by element (x[1] .. x[n]). Leaving out
+`connections` keeps the paper's; `file = "system.ssd"` (or an .ssp) reads the
+components and connections of an SSP SystemStructureDescription instead.
+
+`check` tests a system against its FMUs' interfaces before anything runs: every
+name exists, each connection goes from an output to an input of one type and
+one unit, an input is connected at most once, every input is connected or has
+a value, and no loop of connections passes only through direct feedthrough
+(an algebraic loop, which a fixed-step master cannot solve). Each fault is one
+SystemDescriptionError naming the connection. The master couples Real variables.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from . import interface
+from .errors import SystemDescriptionError
+from .fmu import DEFAULT_FMU_DIR
+
+ARRAY_RE = re.compile(r"^(\w+)\[\d+(?:,\d+)?\]$")
+PAPER_MODELS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
+PAPER_WIRING = (("plant.x", "controller.x"), ("plant.xdot", "controller.xdot"), ("controller.u", "plant.u"))
+SYSTEM_KEYS = {"components", "connections", "file"}
+
+
+@dataclass(frozen=True)
+class Connection:
+    start: str          # "plant.x[1]": component.variable, an output
+    end: str            # "controller.x[1]": an input
+
+    def __str__(self) -> str:
+        return f"{self.start} -> {self.end}"
+
+    @property
+    def parts(self) -> tuple[str, str, str, str]:
+        a, _, b = self.start.partition(".")
+        c, _, d = self.end.partition(".")
+        return a, b, c, d
+
+
+@dataclass(frozen=True)
+class System:
+    name: str
+    components: dict[str, Path]              # instance name -> .fmu, in stepping order
+    connections: tuple[Connection, ...]
+
+    def interface(self, component: str) -> interface.Interface:
+        return interface.read(self.components[component])
+
+    def inputs_of(self, component: str) -> list[Connection]:
+        return [c for c in self.connections if c.parts[2] == component]
+
+    def key(self) -> tuple:
+        """What identifies the system for reuse of instances (paths and wiring)."""
+        return tuple(self.components.items()), self.connections
+
+
+def model_path(model: str, fmu_dir: Path | None = None) -> Path:
+    return (fmu_dir or DEFAULT_FMU_DIR) / f"{model}.fmu"
+
+
+def paper_system(fmu_dir: Path | None = None) -> System:
+    """The paper's loop on the FMUs build.py built (build/fmus by default)."""
+    components = {name: model_path(model, fmu_dir) for name, model in PAPER_MODELS.items()}
+    return System("ClosedLoop", components, expand_wiring(components, PAPER_WIRING, "the paper's system"))
+
+
+# ------------------------------------------------------------------ TOML form
+
+def from_table(table: Any, source: str, fmu_dir: Path | None = None) -> System:
+    """A System from a scenario's [system] table (see the module's docstring)."""
+    where = f"{source}: [system]"
+    if not isinstance(table, dict):
+        raise SystemDescriptionError(f"{where}: must be a table")
+    for key in table:
+        if key not in SYSTEM_KEYS:
+            raise SystemDescriptionError(f"{where} {key}: unknown key; allowed: {', '.join(sorted(SYSTEM_KEYS))}")
+    base = Path(source).parent
+    if "file" in table:
+        if set(table) != {"file"}:
+            raise SystemDescriptionError(f"{where} file: names the whole system; leave out components and connections")
+        from . import ssp
+        return ssp.read_system(base / str(table["file"]), fmu_dir)
+    components = dict(paper_system(fmu_dir).components)
+    given = table.get("components", {})
+    if not isinstance(given, dict) or not all(isinstance(v, str) for v in given.values()):
+        raise SystemDescriptionError(f"{where} components: must map instance names to a model name or an .fmu path, "
+                          f"e.g. {{ controller = \"my/Pid.fmu\" }}")
+    if "connections" in table:
+        components = {}
+    for name, what in given.items():
+        if not re.fullmatch(r"[A-Za-z_]\w*", name):
+            raise SystemDescriptionError(f"{where} components: {name!r} is not an instance name (letters, digits, _)")
+        components[name] = base / what if what.endswith(".fmu") else model_path(what, fmu_dir)
+    for name, path in components.items():
+        if not path.is_file():
+            raise SystemDescriptionError(f"{where} components: {name} = {path}: no such FMU"
+                              + ("; build it with `python build.py`" if path.parent == (fmu_dir or DEFAULT_FMU_DIR)
+                                 else ""))
+    wiring = table.get("connections", None)
+    if wiring is None:
+        wiring = PAPER_WIRING
+    elif not isinstance(wiring, list) or not all(isinstance(w, str) for w in wiring):
+        raise SystemDescriptionError(f"{where} connections: must be a list of \"a.out -> b.in\" strings")
+    else:
+        wiring = [_split(where, w) for w in wiring]
+    return System(Path(source).stem, components, expand_wiring(components, wiring, where))
+
+
+def _split(where: str, text: str) -> tuple[str, str]:
+    start, arrow, end = text.partition("->")
+    if not arrow or "." not in start or "." not in end:
+        raise SystemDescriptionError(f"{where} connections: {text!r}: expected \"component.output -> component.input\"")
+    return start.strip(), end.strip()
+
+
+def expand_wiring(components: dict[str, Path], wiring: Any, where: str) -> tuple[Connection, ...]:
+    """(start, end) pairs to Connections; an array name on both sides becomes one connection per element."""
+    out: list[Connection] = []
+    for start, end in wiring:
+        a, b = _elements(components, start), _elements(components, end)
+        if a is None or b is None:
+            out.append(Connection(start, end))   # a scalar, or a missing name that check() reports
+        elif len(a) != len(b):
+            raise SystemDescriptionError(f"{where}: connection {start} -> {end}: {len(a)} elements to {len(b)}")
+        else:
+            out.extend(Connection(f"{start}{x[len(start.partition('.')[2]):]}",
+                                  f"{end}{y[len(end.partition('.')[2]):]}") for x, y in zip(a, b))
+    return tuple(out)
+
+
+def _elements(components: dict[str, Path], qualified: str) -> list[str] | None:
+    """The element names of an array variable 'c.x' (x[1], ...), None if it is not an array of c."""
+    name, _, var = qualified.partition(".")
+    path = components.get(name)
+    if path is None or not path.is_file() or "[" in var:
+        return None
+    found = [n for n in interface.read(path).variables if (m := ARRAY_RE.match(n)) and m.group(1) == var]
+    return found or None
+
+
+# ------------------------------------------------------------------ checks
+
+def _variable(system: System, qualified: str, where: str, connection: Connection) -> interface.Variable:
+    name, _, var = qualified.partition(".")
+    if name not in system.components:
+        raise SystemDescriptionError(f"{where}: connection {connection}: there is no component {name!r} "
+                          f"(components: {', '.join(system.components)})")
+    iface = system.interface(name)
+    if var not in iface.variables:
+        raise SystemDescriptionError(f"{where}: connection {connection}: {system.components[name].name} has no "
+                          f"variable {var!r}")
+    return iface.variables[var]
+
+
+def check_connection(system: System, c: Connection, where: str) -> tuple[interface.Variable, interface.Variable]:
+    """One connection: both ends exist, output to input, one type (Real), one unit."""
+    s, d = _variable(system, c.start, where, c), _variable(system, c.end, where, c)
+    if s.causality != "output":
+        raise SystemDescriptionError(f"{where}: connection {c}: {c.start} is not an output (its causality is {s.causality})")
+    if d.causality != "input":
+        raise SystemDescriptionError(f"{where}: connection {c}: {c.end} is not an input (its causality is {d.causality})")
+    if s.type != d.type:
+        raise SystemDescriptionError(f"{where}: connection {c}: mismatched types, {c.start} is {s.type} and {c.end} is {d.type}")
+    if s.type != "Real":
+        raise SystemDescriptionError(f"{where}: connection {c}: the master couples Real variables, not {s.type}")
+    if s.unit != d.unit:
+        raise SystemDescriptionError(f"{where}: connection {c}: mismatched units, {c.start} is in {s.unit or 'no unit'} and "
+                          f"{c.end} in {d.unit or 'no unit'}")
+    return s, d
+
+
+def check(system: System, where: str, values: dict[str, dict[str, Any]] | None = None) -> list[str]:
+    """Every check of the module's docstring; returns the components in gauss-seidel order."""
+    for name, path in system.components.items():
+        try:
+            iface = interface.read(path)
+        except interface.InterfaceError as error:
+            raise SystemDescriptionError(f"{where}: component {name!r}: {error}") from None
+        if iface.fmi_version != "2.0" or not iface.model_identifier:
+            raise SystemDescriptionError(f"{where}: component {name!r}: {Path(path).name} is not an FMI 2.0 Co-Simulation FMU")
+    fed: dict[str, Connection] = {}
+    for c in system.connections:
+        check_connection(system, c, where)
+        if c.end in fed:
+            raise SystemDescriptionError(f"{where}: connection {c}: {c.end} is already connected ({fed[c.end]})")
+        fed[c.end] = c
+    for name in system.components:
+        given = (values or {}).get(name, {})
+        for var in given:
+            if f"{name}.{var}" in fed:
+                raise SystemDescriptionError(f"{where}: [{name}] {var}: the connection {fed[f'{name}.{var}']} sets "
+                                             f"this input at every step; a scenario sets only parameters and "
+                                             f"unconnected inputs")
+        for v in system.interface(name).variables.values():
+            if v.causality == "input" and v.start is None and f"{name}.{v.name}" not in fed and v.name not in given:
+                raise SystemDescriptionError(f"{where}: {name}.{v.name}: an input that is neither connected nor given a value "
+                                  f"(connect it, e.g. \"other.out -> {name}.{v.name}\", or set it in [{name}])")
+    return order(system, where)
+
+
+def _feeds(system: System, c: Connection) -> bool:
+    """Whether the connection's end input reaches an output of its component at the same instant."""
+    _, _, name, var = c.parts
+    iface = system.interface(name)
+    return any(var in iface.feedthrough(o) for o in iface.names(("output",), None))
+
+
+def order(system: System, where: str = "") -> list[str]:
+    """The components in a topological order of their direct-feedthrough dependencies (stable: the
+    declared order where there is a choice); an algebraic loop is a SystemDescriptionError naming a connection on it."""
+    before: dict[str, set[str]] = {n: set() for n in system.components}
+    edge: dict[tuple[str, str], Connection] = {}
+    for c in system.connections:
+        a, _, b, _ = c.parts
+        if _feeds(system, c):
+            before[b].add(a)
+            edge.setdefault((a, b), c)
+    done: list[str] = []
+    while len(done) < len(before):
+        ready = [n for n in before if n not in done and before[n] <= set(done)]
+        if not ready:
+            stuck = [n for n in before if n not in done]
+            c = next(edge[(a, b)] for b in stuck for a in sorted(before[b]) if a in stuck)
+            raise SystemDescriptionError(f"{where}: connection {c}: an algebraic loop: {', '.join(stuck)} depend on each other "
+                              f"through direct feedthrough (break it with a component whose outputs do not depend "
+                              f"on its inputs)")
+        done.append(ready[0])
+    return done
