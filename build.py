@@ -1,6 +1,15 @@
 #!/usr/bin/env python3
 """Build the project's FMUs from modelDescription/ and fmu/.
 
+Models are discovered, not listed: every modelDescription/<Model>.xml is
+built with the sources of fmu/common and of its own folder fmu/<folder>/,
+the first of these that exists: the model's name in lower case
+(fmu/quadrotorplant), its first CamelCase word (QuadrotorPlant -> fmu/quadrotor,
+PidController -> fmu/pid, SmcController -> fmu/smc), its last word
+(QuadrotorPlant -> fmu/plant, RiseController -> fmu/controller). A new
+model is its XML and its folder; an XML without a folder, or a folder that no
+XML claims, is an error naming it.
+
 modelDescription/<Model>.xml is the one source of truth of each interface.
 From it this script checks the interface (causalities, start values, ranges,
 units, ModelStructure), derives the GUID from the file's content, generates
@@ -30,7 +39,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
-MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller"}
+MODEL_DIR = ROOT / "modelDescription"
+SOURCE_DIR = ROOT / "fmu"
+SHARED = "common"          # fmu/common: the FMI layer every model is compiled with
+CAMEL_RE = re.compile(r"[A-Z][a-z0-9]*|[a-z0-9]+")
+INDEX_COMMENT_RE = re.compile(r"<!--\s*index\s+(\d+)\s*-->\s*<ScalarVariable\s+name=\"([^\"]+)\"")
 GUID_PLACEHOLDER = "@GUID@"
 GUID_NAMESPACE = uuid.UUID("6f1c2b9e-3d7a-4e55-9a61-7b0c1d2e3f40")
 C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
@@ -86,6 +99,39 @@ def fail(path: Path, message: str) -> None:
     raise BuildError(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {message}")
 
 
+# ------------------------------------------------------------------ discovering the models
+
+def folder_candidates(model: str) -> list[str]:
+    """Where a model's sources may be, in the order tried (see the module's docstring)."""
+    words = CAMEL_RE.findall(model)
+    names = [model.lower()] + ([words[0].lower(), words[-1].lower()] if words else [])
+    return list(dict.fromkeys(names))
+
+
+def discover(model_dir: Path = MODEL_DIR, source_dir: Path = SOURCE_DIR) -> dict[Path, Path]:
+    """modelDescription/<Model>.xml -> fmu/<folder>/ of every model; BuildError for an XML without a
+    folder or a folder without an XML."""
+    found: dict[Path, Path] = {}
+    for xml in sorted(model_dir.glob("*.xml")):
+        tried = folder_candidates(xml.stem)
+        folder = next((source_dir / n for n in tried if n != SHARED and (source_dir / n).is_dir()), None)
+        if folder is None:
+            fail(xml, f"no source folder for model {xml.stem}: looked for "
+                      f"{', '.join(f'fmu/{n}/' for n in tried)}")
+        twin = next((x for x, f in found.items() if f == folder), None)
+        if twin is not None:
+            fail(xml, f"models {twin.stem} and {xml.stem} both map to fmu/{folder.name}/: give one its own folder "
+                      f"(fmu/{folder_candidates(twin.stem)[1]}/ or fmu/{tried[1]}/)")
+        found[xml] = folder
+    claimed = set(found.values())
+    for folder in sorted(p for p in source_dir.iterdir() if p.is_dir() and p.name != SHARED):
+        if folder not in claimed and any(folder.glob("*.c")):
+            fail(folder, f"no modelDescription/<Model>.xml maps to this folder (a model named "
+                         f"{folder.name.capitalize()}<Word>, <Word>{folder.name.capitalize()} or "
+                         f"{folder.name.capitalize()} would)")
+    return found
+
+
 # ------------------------------------------------------------------ reading and checking
 
 def read_interface(path: Path) -> Interface:
@@ -105,10 +151,22 @@ def read_interface(path: Path) -> Interface:
              for u in root.iterfind("UnitDefinitions/Unit")}
     variables = [read_variable(path, i, sv) for i, sv in enumerate(root.iterfind("ModelVariables/ScalarVariable"), 1)]
     interface = Interface(path, text, root, path.stem, variables, units)
+    check_index_comments(interface)
     check_variables(interface)
     check_model_structure(interface)
     interface.guid = "{" + str(uuid.uuid5(GUID_NAMESPACE, hashlib.sha256(text.encode()).hexdigest())) + "}"
     return interface
+
+
+def check_index_comments(iface: Interface) -> None:
+    """A comment `<!-- index N -->` before a ScalarVariable is optional (build.py counts the indices that
+    ModelStructure uses); one that is there must be right, so that no hand-kept number can drift."""
+    index = {v.name: v.index for v in iface.variables}
+    for match in INDEX_COMMENT_RE.finditer(iface.text):
+        said, name = int(match.group(1)), match.group(2)
+        if index.get(name) != said:
+            fail(iface.path, f"variable {name}: the comment says index {said}, its index is {index.get(name)} "
+                             f"(its position in ModelVariables); fix or drop the comment")
 
 
 def read_variable(path: Path, index: int, sv: ET.Element) -> Variable:
@@ -374,11 +432,11 @@ def fmi_headers() -> Path:
     return Path(fmpy.__file__).parent / "c-code"
 
 
-def stage_sources(iface: Interface, stage: Path) -> list[str]:
+def stage_sources(iface: Interface, model_folder: Path, stage: Path) -> list[str]:
     """Copy every source the FMU carries into one flat folder; return its C files."""
     stage.mkdir(parents=True)
     layout = hashlib.sha256(iface.text.encode())
-    for folder in (ROOT / "fmu" / "common", ROOT / "fmu" / MODELS[iface.model]):
+    for folder in (SOURCE_DIR / SHARED, model_folder):
         for source in sorted(folder.glob("*.[ch]")):
             if (stage / source.name).exists():
                 fail(source, f"two source files are named {source.name}; the FMU's sources/ is flat")
@@ -408,12 +466,13 @@ def check_exports(binary: Path) -> None:
         raise BuildError(f"{binary.name} exports symbols other than fmi2 functions: {foreign}")
 
 
-def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
+def build_fmu(xml: Path, model_folder: Path, out_dir: Path, work: Path, sanitize: bool = False) -> Path:
+    """build/fmus/<Model>.fmu from its XML and its model folder (with fmu/common)."""
     iface = read_interface(xml)
     stage = work / iface.model / "sources"
     if stage.parent.exists():
         shutil.rmtree(stage.parent)
-    c_files = stage_sources(iface, stage)
+    c_files = stage_sources(iface, model_folder, stage)
     binary = work / iface.model / "binaries" / "linux64" / f"{iface.model}.so"
     compile_binary(stage, c_files, binary, sanitize)
     check_exports(binary)
@@ -449,8 +508,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or ROOT / "build" / ("fmus-sanitize" if args.sanitize else "fmus")
     work = ROOT / "build" / ("stage-sanitize" if args.sanitize else "stage")
     try:
-        for model in MODELS:
-            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, args.sanitize)
+        for xml, folder in discover().items():
+            fmu = build_fmu(xml, folder, out, work, args.sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
         if not args.sanitize:
             loop = build_native_loop(ROOT / "build" / "lib" / "libcosimloop.so")

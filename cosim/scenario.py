@@ -219,9 +219,9 @@ def parse(data: dict[str, Any], source: str, fmu_dir: Path | None = None, system
         for component in system.components:
             if not isinstance(data.get(component, {}), dict):
                 _fail(source, f"[{component}]", "must be a table")
-        _check_keys(source, "", data, TOP_KEYS | set(system.components))
         values = {c: _flatten(source, c, data.get(c, {}), _settable(path)) for c, path in system.components.items()}
         order = system_.check(system, source, values)
+        _check_keys(source, "", data, TOP_KEYS | set(system.components))
     except (SystemDescriptionError, interface_.InterfaceError) as error:
         raise ScenarioError(str(error)) from None
     sim = data.get("simulation", {})

@@ -243,7 +243,8 @@ def order(system: System, where: str = "") -> list[str]:
         ready = [n for n in before if n not in done and before[n] <= set(done)]
         if not ready:
             stuck = [n for n in before if n not in done]
-            c = next(edge[(a, b)] for b in stuck for a in sorted(before[b]) if a in stuck)
+            c = next(x for x in system.connections
+                     if x.parts[0] in stuck and x.parts[2] in stuck and (x.parts[0], x.parts[2]) in edge)
             raise SystemDescriptionError(f"{where}: connection {c}: an algebraic loop: {', '.join(stuck)} depend on each other "
                               f"through direct feedthrough (break it with a component whose outputs do not depend "
                               f"on its inputs)")

@@ -1,0 +1,264 @@
+"""Any system of FMUs: a third FMU between plant and controller, a user's own FMU for a component,
+the system in TOML and in SSP, and bad systems refused before any step with one line naming the connection."""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import build
+from cosim import schedule, ssp, verify
+from cosim.errors import ScenarioError
+from cosim.master import Simulator
+from cosim.run import load_scenario
+from cosim.system import paper_system
+
+from cosim_support import ensure_fmus, scenario
+
+ROOT = Path(__file__).resolve().parent.parent
+SENSOR_DIR = ROOT / "tests" / "models" / "sensor"
+PAPER = ROOT / "scenarios" / "paper.toml"
+THREE = """
+[system]
+components = {{ plant = "QuadrotorPlant", sensor = "{sensor}", controller = "RiseController" }}
+connections = ["plant.x -> sensor.x_in", "plant.xdot -> sensor.xdot_in",
+               "sensor.x -> controller.x", "sensor.xdot -> controller.xdot", "controller.u -> plant.u"]
+"""
+
+
+@pytest.fixture(scope="module")
+def sensor(tmp_path_factory) -> Path:
+    """BiasSensor.fmu, built by build.py from fmu/common and tests/models/sensor/."""
+    out = tmp_path_factory.mktemp("sensor")
+    return build.build_fmu(SENSOR_DIR / "BiasSensor.xml", SENSOR_DIR, out / "fmus", out / "stage")
+
+
+@pytest.fixture(scope="module")
+def sims():
+    ensure_fmus()
+    with Simulator(native=True) as native, Simulator(native=False) as python:
+        yield native, python
+
+
+def paper_with(tmp_path: Path, system: str, *extra: str) -> Path:
+    """paper.toml with another [system] table (and extra lines), written next to the test's files."""
+    path = tmp_path / "scenario.toml"
+    path.write_text(PAPER.read_text() + system + "\n".join(extra) + "\n")
+    return path
+
+
+def three(tmp_path: Path, sensor: Path, *extra: str) -> Path:
+    return paper_with(tmp_path, THREE.format(sensor=sensor.as_posix()), *extra)
+
+
+# ------------------------------------------------------------------ three components
+
+@pytest.mark.parametrize("coupling", ["gauss-seidel", "jacobi"])
+def test_three_components_run_bit_identically_in_the_c_and_the_python_loop(sims, sensor, tmp_path, coupling):
+    path = three(tmp_path, sensor, "[sensor]", "bias = [0.2, 0.01, 0.0, 0.0]")
+    overrides = ["simulation.stop_time=3.0", f'simulation.coupling="{coupling}"']
+    a, b = (sim.run(load_scenario(path, overrides)) for sim in sims)
+    assert a.status == b.status == "OK"
+    assert a.columns == b.columns and "sensor.x[1]" in a.columns
+    assert np.array_equal(a.data, b.data)
+
+
+def test_a_pass_through_sensor_leaves_the_papers_run_bit_identical(sims, sensor, tmp_path):
+    """With bias 0 the controller sees the plant's x itself, in the same exchange (gauss-seidel in the
+    order plant, sensor, controller): every column the two runs share is the paper's, bit for bit."""
+    native, _ = sims
+    alone = native.run(scenario("paper", "simulation.stop_time=5.0"))
+    through = native.run(load_scenario(three(tmp_path, sensor), ["simulation.stop_time=5.0"]))
+    assert through.scenario.order == ["plant", "sensor", "controller"]
+    for name in alone.columns:
+        assert np.array_equal(alone.column(name), through.column(name)), name
+
+
+def test_the_controller_tracks_what_the_sensor_says(sims, sensor, tmp_path):
+    native, _ = sims
+    result = native.run(load_scenario(three(tmp_path, sensor, "[sensor]", "bias = [0.5, 0.0, 0.0, 0.0]"),
+                                      ["simulation.stop_time=20.0"]))
+    late = result.time >= 15.0
+    offset = result.column("plant.x_true[1]")[late] - result.column("controller.x_d[1]")[late]
+    assert result.status == "OK" and np.max(np.abs(offset + 0.5)) < 0.01   # the plant flies 0.5 m low
+
+
+@pytest.mark.parametrize("coupling", ["gauss-seidel", "jacobi"])
+def test_the_three_component_system_runs_from_an_ssp_as_from_toml(sims, sensor, tmp_path, coupling):
+    native, _ = sims
+    overrides = ["simulation.stop_time=2.0", f'simulation.coupling="{coupling}"']
+    toml = load_scenario(three(tmp_path, sensor, "[sensor]", "bias = [0.1, 0.0, 0.0, 0.0]"), overrides)
+    package = ssp.write_ssp(toml, tmp_path / "three.ssp")
+    back = load_scenario(package)
+    assert back.coupling == coupling and back.order == toml.order
+    assert list(back.system.components) == ["plant", "sensor", "controller"]
+    assert back.system.connections == toml.system.connections and back.values == toml.values
+    a, b = native.run(toml), native.run(back)
+    assert a.columns == b.columns and np.array_equal(a.data, b.data)
+
+
+def test_a_scenario_takes_its_system_from_an_ssd(sims, sensor, tmp_path):
+    toml = load_scenario(three(tmp_path, sensor), ["simulation.stop_time=1.0"])
+    package = ssp.write_ssp(toml, tmp_path / "three.ssp")
+    folder = tmp_path / "unpacked"
+    zipfile.ZipFile(package).extractall(folder)
+    path = paper_with(tmp_path, f'\n[system]\nfile = "{(folder / "SystemStructure.ssd").as_posix()}"\n')
+    named = load_scenario(path, ["simulation.stop_time=1.0"])
+    assert named.system.connections == toml.system.connections
+    assert np.array_equal(sims[0].run(named).data, sims[0].run(toml).data)
+
+
+# ------------------------------------------------------------------ a user's own FMU for a component
+
+def test_a_users_controller_fmu_replaces_the_component(sims, tmp_path):
+    ensure_fmus()
+    mine = tmp_path / "my" / "MyController.fmu"
+    mine.parent.mkdir()
+    shutil.copy(paper_system().components["controller"], mine)
+    path = paper_with(tmp_path, '\n[system]\ncomponents = { controller = "my/MyController.fmu" }\n')
+    replaced = load_scenario(path, ["simulation.stop_time=2.0"])
+    assert replaced.system.components["controller"] == mine
+    a = sims[0].run(replaced)
+    b = sims[0].run(scenario("paper", "simulation.stop_time=2.0"))
+    assert np.array_equal(a.data, b.data)
+
+
+# ------------------------------------------------------------------ the schedule of an exchange
+
+def test_the_papers_exchange_is_the_sequence_of_calls_it_always_was():
+    ensure_fmus()
+    system = paper_system()
+    lay = schedule.layout(system)
+    show = lambda ops: [("set" if isinstance(o, schedule.Set) else "get", lay.components[o.component], len(o.names))
+                        for o in ops]
+    everything = {c: len(lay.names[c]) for c in lay.components}
+    assert show(schedule.exchange(system, ["plant", "controller"], lay, False)) == [
+        ("get", "plant", 8), ("set", "controller", 8), ("get", "controller", everything["controller"]),
+        ("set", "plant", 4), ("get", "plant", everything["plant"])]
+    assert show(schedule.exchange(system, ["plant", "controller"], lay, True)) == [
+        ("get", "plant", 8), ("get", "controller", everything["controller"]),
+        ("set", "plant", 4), ("set", "controller", 8), ("get", "plant", everything["plant"])]
+    assert show(schedule.initial_exchange(system, ["plant", "controller"], lay)) == [
+        ("get", "plant", 8), ("set", "controller", 8)]
+
+
+# ------------------------------------------------------------------ bad systems: one line, exit 2, nothing runs
+
+def without_start(fmu: Path, target: Path, variable: str) -> Path:
+    """A copy of the FMU whose input `variable` has no start value (as a user's FMU from another tool may)."""
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(target, "w") as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            if info.filename == "modelDescription.xml":
+                pattern = rf'(name="{re.escape(variable)}".*?<Real[^>]*?) start="[^"]*"'
+                data = re.sub(pattern.encode(), rb"\1", data, count=1, flags=re.S)
+            dst.writestr(info, data)
+    return target
+
+
+def two_sensors(sensor: Path) -> str:
+    return (f'\n[system]\ncomponents = {{ a = "{sensor.as_posix()}", b = "{sensor.as_posix()}" }}\n'
+            f'connections = ["a.x -> b.x_in", "b.x -> a.x_in"]\n')
+
+
+BAD = {
+    "missing variable": (lambda s, t: THREE.format(sensor=s.as_posix()).replace("sensor.x -> controller.x",
+                                                                             "sensor.x[1] -> controller.nope"),
+                         ["sensor.x[1] -> controller.nope", "no variable 'nope'"]),
+    "output to output": (lambda s, t: THREE.format(sensor=s.as_posix()).replace("plant.x -> sensor.x_in",
+                                                                             "plant.x -> sensor.x"),
+                         ["plant.x[1] -> sensor.x[1]", "is not an input"]),
+    "unit mismatch": (lambda s, t: THREE.format(sensor=s.as_posix()).replace(
+        '"plant.x -> sensor.x_in", "plant.xdot -> sensor.xdot_in"', '"plant.xdot -> sensor.x_in", "plant.x -> sensor.xdot_in"'),
+                      ["plant.xdot[1] -> sensor.x_in[1]", "mismatched units", "m/s"]),
+    "unconnected input": (lambda s, t: THREE.format(sensor=without_start(s, t / "NoStart.fmu", "x_in[2]").as_posix())
+                          .replace('"plant.x -> sensor.x_in"', '"plant.x[1] -> sensor.x_in[1]"'),
+                          ["sensor.x_in[2]", "neither connected nor given a value"]),
+    "algebraic loop": (lambda s, t: two_sensors(s), ["a.x[1] -> b.x_in[1]", "algebraic loop"]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_a_bad_system_is_one_line_naming_the_connection_exit_2_nothing_runs(sensor, tmp_path, case):
+    ensure_fmus()
+    make, words = BAD[case]
+    path = paper_with(tmp_path, make(sensor, tmp_path))
+    out = tmp_path / "out"
+    run = subprocess.run([sys.executable, "-m", "cosim", "run", str(path), "--out", str(out), "--quiet"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {path}: "), run.stderr
+    for word in words:
+        assert word in lines[0]
+    assert not out.exists()
+
+
+def test_a_scenario_may_not_set_an_input_that_a_connection_feeds(tmp_path):
+    ensure_fmus()
+    with pytest.raises(ScenarioError, match=r"\[controller\] x\[1\]: the connection plant.x\[1\] -> controller.x\[1\]"):
+        load_scenario(PAPER, ["controller.x[1]=0.5"])
+
+
+def test_an_unknown_component_section_is_refused_with_the_components_it_could_be():
+    ensure_fmus()
+    with pytest.raises(ScenarioError, match=r"\[?sensor\]? ?.*unknown key.*allowed:.*controller.*plant"):
+        load_scenario(PAPER, ["sensor.bias[1]=0.1"])
+
+
+# ------------------------------------------------------------------ Assumption 1 from the plant's FMI status
+
+def test_verify_reads_assumption_1_from_the_plants_status_not_its_message(sims):
+    result = sims[0].run(scenario("paper-noise-free", "controller.k1=[1,30000,3,3]"))
+    assert result.status == "Discard" and result.failed == "plant" and result.terminated
+    result.message = "some other words"
+    assert verify.plant_left_the_model(result)
+    fine = sims[0].run(scenario("paper-noise-free", "simulation.stop_time=0.5"))
+    assert not verify.plant_left_the_model(fine) and not fine.terminated
+
+
+# ------------------------------------------------------------------ build.py finds the models
+
+def test_build_discovers_each_models_folder(tmp_path):
+    xml, src = tmp_path / "modelDescription", tmp_path / "fmu"
+    for folder in ("common", "plant", "controller", "pid", "smc"):
+        (src / folder).mkdir(parents=True)
+        (src / folder / "model.c").write_text("")
+    xml.mkdir()
+    for model in ("QuadrotorPlant", "RiseController", "PidController", "SmcController"):
+        (xml / f"{model}.xml").write_text("")
+    found = {x.stem: f.name for x, f in build.discover(xml, src).items()}
+    assert found == {"QuadrotorPlant": "plant", "RiseController": "controller", "PidController": "pid",
+                     "SmcController": "smc"}
+    (xml / "LqrController.xml").write_text("")   # its last word is taken: it needs fmu/lqr/
+    with pytest.raises(build.BuildError, match=r"models LqrController and RiseController both map to "
+                                               r"fmu/controller/: give one its own folder \(fmu/lqr/ or fmu/rise/\)"):
+        build.discover(xml, src)
+    (xml / "LqrController.xml").unlink()
+    (xml / "KalmanFilter.xml").write_text("")
+    with pytest.raises(build.BuildError, match=r"KalmanFilter.*looked for fmu/kalmanfilter/, fmu/kalman/, fmu/filter/"):
+        build.discover(xml, src)
+
+
+def test_build_refuses_a_model_folder_without_its_xml(tmp_path):
+    xml, src = tmp_path / "modelDescription", tmp_path / "fmu"
+    (src / "lqr").mkdir(parents=True)
+    (src / "lqr" / "model.c").write_text("")
+    xml.mkdir()
+    with pytest.raises(build.BuildError, match=r"lqr: no modelDescription/<Model>.xml maps to this folder"):
+        build.discover(xml, src)
+
+
+def test_build_checks_index_comments_against_the_real_index(tmp_path):
+    text = (ROOT / "modelDescription" / "RiseController.xml").read_text()
+    bad = tmp_path / "RiseController.xml"
+    bad.write_text(text.replace("<!-- index 2 -->", "<!-- index 3 -->", 1) if "<!-- index 2 -->" in text else
+                   text.replace('<ScalarVariable name="l"', '<!-- index 3 -->\n    <ScalarVariable name="l"', 1))
+    with pytest.raises(build.BuildError, match=r"variable l: the comment says index 3, its index is 2"):
+        build.read_interface(bad)
