@@ -403,7 +403,7 @@ def documentation(iface: Interface) -> str:
         start = v.start if v.start is not None else "(calculated)"
         unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
         rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
-            v.name, v.vr, v.causality, v.variability, v.type, start, unit, v.description)) + "</tr>")
+            v.index, v.name, v.vr, v.causality, v.variability, v.type, start, unit, v.description)) + "</tr>")
     desc = html.escape(iface.root.get("description", ""))
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{iface.model}</title>
@@ -414,7 +414,7 @@ table{{border-collapse:collapse}}</style></head>
 "Robust Attitude Tracking Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012,
 Section V. Angles are in rad, displayed in deg. Each doStep integrates exactly the step asked for, in
 internal steps of at most h_int.</p>
-<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
+<table><tr><th>index (ModelStructure)</th><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>type</th>
 <th>default</th><th>unit</th><th>description</th></tr>
 {chr(10).join(rows)}
 </table></body></html>

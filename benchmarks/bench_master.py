@@ -38,19 +38,25 @@ def best(fn, repeat: int) -> float:
     return min(times)
 
 
+def paper_loop(sim: Simulator, scenario: Scenario):
+    """The two instances of the paper's system and the variables the master records of each."""
+    fmus, names = sim.fmus(scenario.system), sim.loop(scenario).layout.names
+    return fmus["plant"], fmus["controller"], list(names["plant"]), list(names["controller"])
+
+
 def fmpy_loop(sim: Simulator, scenario: Scenario) -> None:
     """What a user writes first: fmpy's FMU2Slave methods, one call per operation, a list of rows."""
-    loop = sim.loop
-    p = FMU2Slave(guid=sim.plant.model_description.guid, unzipDirectory=sim.plant.slave.unzipDirectory,
+    plant, controller, plant_names, controller_names = paper_loop(sim, scenario)
+    p = FMU2Slave(guid=plant.interface.guid, unzipDirectory=plant.slave.unzipDirectory,
                   modelIdentifier="QuadrotorPlant", instanceName="p2")
-    c = FMU2Slave(guid=sim.controller.model_description.guid, unzipDirectory=sim.controller.slave.unzipDirectory,
+    c = FMU2Slave(guid=controller.interface.guid, unzipDirectory=controller.slave.unzipDirectory,
                   modelIdentifier="RiseController", instanceName="c2")
-    vr_p = {n: v.vr for n, v in sim.plant.variables.items()}
-    vr_c = {n: v.vr for n, v in sim.controller.variables.items()}
-    out = [vr_p[n] for n in loop.plant_names[:8]]
-    inp = [vr_c[n] for n in loop.plant_names[:8]]
+    vr_p = {n: v.vr for n, v in plant.variables.items()}
+    vr_c = {n: v.vr for n, v in controller.variables.items()}
+    out = [vr_p[n] for n in plant_names[:8]]
+    inp = [vr_c[n] for n in plant_names[:8]]
     u_c, u_p = [vr_c[f"u[{i}]"] for i in range(1, 5)], [vr_p[f"u[{i}]"] for i in range(1, 5)]
-    rec_p, rec_c = [vr_p[n] for n in loop.plant_names], [vr_c[n] for n in loop.controller_names]
+    rec_p, rec_c = [vr_p[n] for n in plant_names], [vr_c[n] for n in controller_names]
     for f, params, vrs in ((p, scenario.plant, vr_p), (c, scenario.controller, vr_c)):
         f.instantiate()
         f.setupExperiment(startTime=0.0)
@@ -80,18 +86,18 @@ def c_loop(sim: Simulator, scenario: Scenario, work: Path) -> float:
     exe = work / "closed_loop_bench"
     subprocess.run(["cc", "-std=c11", "-O2", "-I", str(Path(fmpy.__file__).parent / "c-code"),
                     str(ROOT / "benchmarks" / "closed_loop_bench.c"), "-o", str(exe), "-ldl"], check=True)
-    loop = sim.loop
-    vr_p = {n: v.vr for n, v in sim.plant.variables.items()}
-    vr_c = {n: v.vr for n, v in sim.controller.variables.items()}
-    lines = [f"{sim.plant.library_path} {sim.plant.model_description.guid}",
-             f"{sim.controller.library_path} {sim.controller.model_description.guid}",
-             f"{scenario.steps} {scenario.step!r} {len(loop.plant_names)} {len(loop.controller_names)}",
-             " ".join(str(vr_p[n]) for n in loop.plant_names[:8]),
-             " ".join(str(vr_c[n]) for n in loop.plant_names[:8]),
+    plant, controller, plant_names, controller_names = paper_loop(sim, scenario)
+    vr_p = {n: v.vr for n, v in plant.variables.items()}
+    vr_c = {n: v.vr for n, v in controller.variables.items()}
+    lines = [f"{plant.library_path} {plant.interface.guid}",
+             f"{controller.library_path} {controller.interface.guid}",
+             f"{scenario.steps} {scenario.step!r} {len(plant_names)} {len(controller_names)}",
+             " ".join(str(vr_p[n]) for n in plant_names[:8]),
+             " ".join(str(vr_c[n]) for n in plant_names[:8]),
              " ".join(str(vr_p[f"u[{i}]"]) for i in range(1, 5)),
-             " ".join(str(vr_p[n]) for n in loop.plant_names),
-             " ".join(str(vr_c[n]) for n in loop.controller_names)]
-    for prefix, params, vrs, fmu in (("p", scenario.plant, vr_p, sim.plant), ("c", scenario.controller, vr_c, sim.controller)):
+             " ".join(str(vr_p[n]) for n in plant_names),
+             " ".join(str(vr_c[n]) for n in controller_names)]
+    for prefix, params, vrs, fmu in (("p", scenario.plant, vr_p, plant), ("c", scenario.controller, vr_c, controller)):
         for name, value in params.items():
             kind = fmu.variables[name].type
             if kind == "Boolean":

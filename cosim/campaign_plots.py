@@ -22,7 +22,7 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 
 from .campaign_spec import Campaign  # noqa: E402
 from .campaign_table import holds  # noqa: E402
-from .metrics import CHANNELS, ERROR_UNITS  # noqa: E402
+from .channels import CHANNELS, ERROR_UNITS  # noqa: E402
 
 OUTCOMES = ("holds", "OK, not settled", "Discard", "Error")
 OUTCOME_COLOURS = ListedColormap(["#4caf50", "#ffc107", "#e53935", "#212121"])

@@ -38,10 +38,11 @@ from typing import Any
 import numpy as np
 
 from .scenario import ScenarioError, read_toml
+from .system import component_names
 
 CAMPAIGN_KEYS = {"name", "description", "base", "set", "grid", "random"}
 RANDOM_KEYS = {"seed", "samples", "parameters"}
-SECTIONS = ("plant", "controller", "simulation", "metrics")
+SECTIONS = ("simulation", "metrics")    # besides the base scenario's components (plant, controller, ...)
 GRID_SPECS = {"linspace", "integers", "values"}
 RANDOM_SPECS = {"uniform", "normal", "integers", "choice"}
 
@@ -106,23 +107,23 @@ def run_id(overrides: tuple[str, ...]) -> str:
     return hashlib.sha256("\n".join(overrides).encode("utf-8")).hexdigest()[:12]
 
 
-def _flatten_keys(table: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+def _flatten_keys(table: dict[str, Any], sections: tuple[str, ...], prefix: str = "") -> dict[str, Any]:
     """Quoted keys ("plant.seed") and dotted ones (plant.seed = ...) alike -> {"plant.seed": spec}."""
     out: dict[str, Any] = {}
     for key, value in table.items():
         name = f"{prefix}{key}"
-        if not prefix and key in SECTIONS and isinstance(value, dict):
-            out.update(_flatten_keys(value, f"{name}."))
+        if not prefix and key in sections and isinstance(value, dict):
+            out.update(_flatten_keys(value, sections, f"{name}."))
         else:
             out[name] = value
     return out
 
 
-def _check_key(source: Path, where: str, key: str) -> None:
+def _check_key(source: Path, where: str, key: str, sections: tuple[str, ...]) -> None:
     section, _, name = key.partition(".")
-    if section not in SECTIONS or not name:
+    if section not in sections or not name:
         _fail(source, f"{where} {json.dumps(key)}", f"name a scenario value as SECTION.NAME with SECTION one of "
-                                                   f"{', '.join(SECTIONS)}, e.g. \"plant.b[2]\"")
+                                                   f"{', '.join(sections)}, e.g. \"plant.b[2]\"")
 
 
 def _is_value(x: Any) -> bool:
@@ -250,18 +251,19 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     for table in ("set", "grid", "random"):
         if not isinstance(data.get(table, {}), dict):
             _fail(source, f"[{table}]", "must be a table")
-    fixed = _flatten_keys(data.get("set", {}))
+    sections = (*component_names(read_toml(base, "scenario", CampaignError), str(base)), *SECTIONS)
+    fixed = _flatten_keys(data.get("set", {}), sections)
     for key, value in fixed.items():
-        _check_key(source, "[set]", key)
+        _check_key(source, "[set]", key, sections)
         if not _is_value(value):
             _fail(source, f"[set] {json.dumps(key)}", f"must be a number, boolean or array, not {value!r}")
     for text in overrides or []:
         key, value = parse_override(text)
-        _check_key(source, "--set", key)
+        _check_key(source, "--set", key, sections)
         fixed[key] = value
     grid = {}
-    for key, spec in _flatten_keys(data.get("grid", {})).items():
-        _check_key(source, "[grid]", key)
+    for key, spec in _flatten_keys(data.get("grid", {}), sections).items():
+        _check_key(source, "[grid]", key, sections)
         grid[key] = _grid_values(source, key, spec)
     rnd = data.get("random", {})
     for key in rnd:
@@ -278,8 +280,8 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
         if not isinstance(table, dict) or not table:
             _fail(source, "[random.parameters]", "name at least one value to draw, e.g. "
                                                  "\"plant.seed\" = { integers = [0, 2147483647] }")
-        for key, spec in _flatten_keys(table).items():
-            _check_key(source, "[random.parameters]", key)
+        for key, spec in _flatten_keys(table, sections).items():
+            _check_key(source, "[random.parameters]", key, sections)
             if key in grid:
                 _fail(source, f"[random.parameters] {json.dumps(key)}", "is already a [grid] key")
             parameters.append(_random_parameter(source, key, spec))

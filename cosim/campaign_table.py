@@ -19,7 +19,7 @@ import pandas as pd
 
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .metrics import CHANNELS
+from .channels import CHANNELS
 from .text import number, table as aligned
 
 

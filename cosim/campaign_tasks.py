@@ -29,7 +29,8 @@ from typing import Any
 from . import metrics as metrics_
 from .fmu import FMUError
 from .master import Simulator
-from .metrics import CHANNELS, ChannelMetrics, compute
+from .channels import CHANNELS
+from .metrics import ChannelMetrics, compute
 from .scenario import ScenarioError, apply_overrides, parse
 
 # ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics

@@ -13,11 +13,10 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from .channels import CHANNELS, ERROR_UNITS, N_DOF, elements
 from .master import RunResult
 from .text import number, table as aligned
 
-CHANNELS = ("z", "phi", "theta", "psi")
-ERROR_UNITS = ("m", "deg", "deg", "deg")
 TO_DISPLAY = (1.0, 180.0 / math.pi, 180.0 / math.pi, 180.0 / math.pi)
 
 
@@ -74,12 +73,13 @@ def _true_x(result: RunResult, i: int) -> np.ndarray:
 
 def errors(result: RunResult) -> np.ndarray:
     """e1 of the true state per channel in display units (m, deg), shape (rows, 4)."""
-    e = np.column_stack([_true_x(result, i) - result.column(f"controller.x_d[{i}]") for i in range(1, 5)])
+    x_d = elements("controller.x_d")
+    e = np.column_stack([_true_x(result, i + 1) - result.column(x_d[i]) for i in range(N_DOF)])
     return e * np.array(TO_DISPLAY)
 
 
 def inputs(result: RunResult) -> np.ndarray:
-    return np.column_stack([result.column(f"controller.u[{i}]") for i in range(1, 5)])
+    return np.column_stack([result.column(name) for name in elements("controller.u")])
 
 
 def settling_time(t: np.ndarray, e: np.ndarray, band: float) -> float | None:

@@ -25,6 +25,7 @@ from typing import Any
 
 from . import interface as interface_
 from . import system as system_
+from .channels import N_DOF, READ_PER_CHANNEL, elements
 from .errors import ScenarioError, SystemDescriptionError
 from .system import System
 
@@ -205,6 +206,18 @@ def _variables(source: str, table: dict[str, Any], system: System) -> list[str] 
     return value
 
 
+def _check_recorded(source: str, system: System) -> None:
+    """The metrics and plots read plant.x, controller.x_d and controller.u: a system without them cannot be
+    measured, which is said here, before any step, rather than after the run."""
+    for base in READ_PER_CHANNEL:
+        for name in elements(base):
+            component, _, variable = name.partition(".")
+            if component not in system.components or variable not in system.interface(component).names(RECORDED):
+                _fail(source, "[system]", f"{name} is not recorded: the metrics and plots read "
+                                          f"{', '.join(f'{b}[1..{N_DOF}]' for b in READ_PER_CHANNEL)} (a controller "
+                                          f"FMU records its reference x_d as a local or an output)")
+
+
 def _system(data: dict[str, Any], source: str, fmu_dir: Path | None) -> System:
     if "system" not in data:
         return system_.paper_system(fmu_dir)
@@ -221,6 +234,7 @@ def parse(data: dict[str, Any], source: str, fmu_dir: Path | None = None, system
                 _fail(source, f"[{component}]", "must be a table")
         values = {c: _flatten(source, c, data.get(c, {}), _settable(path)) for c, path in system.components.items()}
         order = system_.check(system, source, values)
+        _check_recorded(source, system)
         _check_keys(source, "", data, TOP_KEYS | set(system.components))
     except (SystemDescriptionError, interface_.InterfaceError) as error:
         raise ScenarioError(str(error)) from None

@@ -14,16 +14,16 @@ source of truth of each interface.
 from __future__ import annotations
 
 import functools
-import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from pathlib import Path
 
 import casadi as ca
 import numpy as np
 
-N_DOF = 4
+from . import interface
+from .channels import CHANNELS, N_DOF  # noqa: F401  (sym.CHANNELS, sym.N_DOF for theorem.py)
+
 N_SIN = 2  # sinusoids per channel in the plant's smooth disturbance
-CHANNELS = ("z", "phi", "theta", "psi")
 MODEL_DESCRIPTIONS = Path(__file__).resolve().parent.parent / "modelDescription"
 
 # Layout of the physical parameter vector p; yaw_uses_l is 1.0 (g_o[4,4] = l/Jz,
@@ -47,18 +47,8 @@ def start_values(model: str) -> dict[str, float]:
     Missing keys of a user's dict fall back to these, so a scenario only names
     what it changes and the defaults are never restated in Python.
     """
-    root = ET.parse(MODEL_DESCRIPTIONS / f"{model}.xml").getroot()
-    values: dict[str, float] = {}
-    for var in root.iter("ScalarVariable"):
-        typed = var[0]
-        start = typed.get("start")
-        if start is None:
-            continue
-        if typed.tag == "Boolean":
-            values[var.get("name")] = 1.0 if start in ("true", "1") else 0.0
-        else:
-            values[var.get("name")] = float(start)
-    return values
+    variables = interface.read(MODEL_DESCRIPTIONS / f"{model}.xml").variables.values()
+    return {v.name: float(v.start) for v in variables if v.start is not None}
 
 
 def _lookup(values: Values, defaults: Mapping[str, float], name: str) -> float:

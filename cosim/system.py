@@ -129,6 +129,19 @@ def from_table(table: Any, source: str, fmu_dir: Path | None = None) -> System:
     return System(Path(source).stem, components, expand_wiring(components, wiring, where))
 
 
+def component_names(data: dict[str, Any], source: str) -> list[str]:
+    """The component names a scenario's tables give its system, without reading any FMU (for the
+    campaign expander, which checks its keys before anything is loaded)."""
+    table = data.get("system")
+    if not isinstance(table, dict):
+        return list(PAPER_MODELS)
+    if "file" in table:
+        from . import ssp
+        return list(ssp.read_system(Path(source).parent / str(table["file"])).components)
+    given = list(table.get("components", {}) if isinstance(table.get("components"), dict) else {})
+    return given if "connections" in table else list(dict.fromkeys(list(PAPER_MODELS) + given))
+
+
 def _split(where: str, text: str) -> tuple[str, str]:
     start, arrow, end = text.partition("->")
     if not arrow or "." not in start or "." not in end:

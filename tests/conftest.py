@@ -15,6 +15,7 @@ from typing import Callable, Iterator, Mapping
 
 import pytest
 
+from build import discover
 from fmu_support import CONTROLLER, PLANT, Fmu, Instance, initialize, instantiate, load_fmu
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -22,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.fixture(scope="session")
 def fmu_paths() -> dict[str, Path]:
-    """build/fmus/<Model>.fmu of both models, built once per session."""
+    """build/fmus/<Model>.fmu of every model build.py discovers, built once per session."""
     given = os.environ.get("QRISE_FMU_DIR")
     if given:
         folder = Path(given)
@@ -31,7 +32,7 @@ def fmu_paths() -> dict[str, Path]:
         if result.returncode != 0:
             pytest.fail(f"build.py failed:\n{result.stderr}", pytrace=False)
         folder = ROOT / "build" / "fmus"
-    return {name: folder / f"{name}.fmu" for name in (PLANT, CONTROLLER)}
+    return {xml.stem: folder / f"{xml.stem}.fmu" for xml in discover()}
 
 
 @pytest.fixture(scope="session")

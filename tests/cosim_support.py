@@ -5,16 +5,16 @@ import subprocess
 import sys
 from pathlib import Path
 
-from cosim.fmu import DEFAULT_FMU_DIR
 from cosim.run import load_scenario
 from cosim.scenario import Scenario
+from cosim.system import paper_system
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIOS = ROOT / "scenarios"
 
 
 def ensure_fmus() -> None:
-    if not all((DEFAULT_FMU_DIR / f"{m}.fmu").is_file() for m in ("QuadrotorPlant", "RiseController")):
+    if not all(path.is_file() for path in paper_system().components.values()):
         subprocess.run([sys.executable, str(ROOT / "build.py")], check=True)
 
 

@@ -262,3 +262,19 @@ def test_build_checks_index_comments_against_the_real_index(tmp_path):
                    text.replace('<ScalarVariable name="l"', '<!-- index 3 -->\n    <ScalarVariable name="l"', 1))
     with pytest.raises(build.BuildError, match=r"variable l: the comment says index 3, its index is 2"):
         build.read_interface(bad)
+
+
+def test_a_system_the_metrics_cannot_read_is_refused_before_it_runs(sensor, tmp_path):
+    ensure_fmus()
+    path = tmp_path / "open-loop.toml"
+    path.write_text(f'[system]\ncomponents = {{ plant = "QuadrotorPlant", controller = "{sensor.as_posix()}" }}\n'
+                    f'connections = ["plant.x -> controller.x_in", "plant.xdot -> controller.xdot_in"]\n')
+    with pytest.raises(ScenarioError, match=r"\[system\]: controller.x_d\[1\] is not recorded"):
+        load_scenario(path)
+
+
+def test_an_unconnected_input_without_a_start_runs_once_the_scenario_gives_it_a_value(sensor, tmp_path):
+    ensure_fmus()
+    make, _ = BAD["unconnected input"]
+    path = paper_with(tmp_path, make(sensor, tmp_path), "[sensor]", '"x_in[2]" = 0.1')
+    assert load_scenario(path).parameters("sensor") == {"x_in[2]": 0.1}

@@ -1,0 +1,21 @@
+"""The quadrotor's four channels, named once for every Python module (metrics, plots, campaigns, CasADi).
+
+x = [z, phi, theta, psi] (SPEC section 1): altitude in m, roll, pitch and yaw in rad
+(errors are reported in m and deg). The FMUs' array variables x[i], xdot[i], u[i],
+x_d[i] ... run over these channels, i = 1 .. N_DOF.
+"""
+from __future__ import annotations
+
+N_DOF = 4
+CHANNELS = ("z", "phi", "theta", "psi")
+ERROR_UNITS = ("m", "deg", "deg", "deg")
+
+
+# What the metrics, the plots and verify read of every run, per channel: the plant's measured state, the
+# controller's reference and its input to the plant. A system has to record them (check_recorded).
+READ_PER_CHANNEL = ("plant.x", "controller.x_d", "controller.u")
+
+
+def elements(qualified_base: str) -> list[str]:
+    """'controller.u' -> ['controller.u[1]', ..., 'controller.u[4]']: one name per channel."""
+    return [f"{qualified_base}[{i}]" for i in range(1, N_DOF + 1)]
