@@ -98,8 +98,8 @@ class _Call:
     is_set: bool
     component: int
     vr: ctypes.Array
-    values: ctypes.Array            # a get's target (a view into the row), a set's staging
-    sources: np.ndarray | None      # a set's indices into the row
+    values: ctypes.Array            # a get's target (a view into the row), a set's values (a view or a staging)
+    sources: np.ndarray | None      # a set's indices into the row, when they are not one run of it
 
 
 class Loop:
@@ -117,21 +117,27 @@ class Loop:
         for jacobi in (False, True):
             self.calls[jacobi] = [self._call(op) for op in schedule.exchange(system, order, lay, jacobi)]
 
+    def _view(self, offset: int, n: int) -> ctypes.Array:
+        return (ctypes.c_double * n).from_buffer(self.row, offset * ctypes.sizeof(ctypes.c_double))
+
     def _call(self, op: schedule.Get | schedule.Set) -> _Call:
         fmu = self.fmus[op.component]
-        vr = (ctypes.c_uint * len(op.names))(*[fmu.variable(n).vr for n in op.names])
-        if isinstance(op, schedule.Set):
-            return _Call(True, op.component, vr, (ctypes.c_double * len(op.names))(),
-                         np.array(op.sources, dtype=np.uintp))
-        target = (ctypes.c_double * len(op.names)).from_buffer(self.row, op.offset * ctypes.sizeof(ctypes.c_double))
-        return _Call(False, op.component, vr, target, None)
+        n = len(op.names)
+        vr = (ctypes.c_uint * n)(*[fmu.variable(name).vr for name in op.names])
+        if isinstance(op, schedule.Get):
+            return _Call(False, op.component, vr, self._view(op.offset, n), None)
+        first = op.sources[0]
+        if op.sources == tuple(range(first, first + n)):   # one run of the row: set straight from it
+            return _Call(True, op.component, vr, self._view(first, n), None)
+        return _Call(True, op.component, vr, (ctypes.c_double * n)(), np.array(op.sources, dtype=np.uintp))
 
     def exchange_initial(self) -> None:
         """In initialization mode: the gauss-seidel sweep of schedule.initial_exchange, statuses checked."""
         for call in self.initial:
             fmu = self.fmus[call.component]
             if call.is_set:
-                np.take(self.view, call.sources, out=np.ctypeslib.as_array(call.values))
+                if call.sources is not None:
+                    np.take(self.view, call.sources, out=np.ctypeslib.as_array(call.values))
                 fmu.call("fmi2SetReal", call.vr, len(call.vr), call.values)
             else:
                 fmu.call("fmi2GetReal", call.vr, len(call.vr), call.values)
@@ -182,14 +188,14 @@ class Loop:
         sets = [f.raw["fmi2SetReal"] for f in self.fmus]
         steps = [(f.component, f.raw["fmi2DoStep"]) for f in self.fmus]
         view = self.view
-        calls = [(c.is_set, instances[c.component], (sets if c.is_set else gets)[c.component], c.vr, len(c.vr),
-                  c.values, c.sources, np.ctypeslib.as_array(c.values) if c.is_set else None)
+        calls = [(instances[c.component], (sets if c.is_set else gets)[c.component], c.vr, len(c.vr),
+                  c.values, c.sources, None if c.sources is None else np.ctypeslib.as_array(c.values))
                  for c in self.calls[jacobi]]
         for k in range(n + 1):
             t = t0 + k * h
             s = 0
-            for is_set, instance, function, vr, count, values, sources, staging in calls:
-                if is_set:
+            for instance, function, vr, count, values, sources, staging in calls:
+                if sources is not None:
                     np.take(view, sources, out=staging)
                 s |= function(instance, vr, count, values)
             if s > 1:

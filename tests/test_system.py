@@ -114,6 +114,19 @@ def test_a_scenario_takes_its_system_from_an_ssd(sims, sensor, tmp_path):
     assert np.array_equal(sims[0].run(named).data, sims[0].run(toml).data)
 
 
+def test_connections_in_any_order_give_the_same_run_on_both_loops(sims, sensor, tmp_path):
+    """Listed out of order, the sources of one set are no longer one run of the row: both loops gather them."""
+    scrambled = THREE.replace('"plant.x -> sensor.x_in", "plant.xdot -> sensor.xdot_in"',
+                              '"plant.xdot[2] -> sensor.xdot_in[2]", "plant.xdot -> sensor.xdot_in", "plant.x -> sensor.x_in"')
+    scrambled = scrambled.replace('"plant.xdot -> sensor.xdot_in"', '"plant.xdot[1] -> sensor.xdot_in[1]", '
+                                  '"plant.xdot[3] -> sensor.xdot_in[3]", "plant.xdot[4] -> sensor.xdot_in[4]"')
+    overrides = ["simulation.stop_time=2.0"]
+    ordered = sims[0].run(load_scenario(three(tmp_path, sensor), overrides))
+    path = paper_with(tmp_path, scrambled.format(sensor=sensor.as_posix()))
+    a, b = (sim.run(load_scenario(path, overrides)) for sim in sims)
+    assert np.array_equal(a.data, b.data) and np.array_equal(a.data, ordered.data)
+
+
 # ------------------------------------------------------------------ a user's own FMU for a component
 
 def test_a_users_controller_fmu_replaces_the_component(sims, tmp_path):

@@ -20,8 +20,9 @@ typedef struct {
     DoStepFunction step;
 } Component;
 
-// One call of an exchange. A get reads n values into values[offset..];
-// a set first gathers values[from[j]] into staging, then sets them.
+// One call of an exchange. A get reads n values into values[offset..]; a set
+// sets n values from staging, which points into the row when the sources are
+// one run of it (from NULL), or to a buffer it first gathers values[from[j]] into.
 typedef struct {
     int isSet;
     size_t component;
@@ -51,7 +52,8 @@ static int exchange(const LoopSpec *s) {
         const Operation *op = &s->operations[i];
         const Component *c = &s->components[op->component];
         if (op->isSet) {
-            for (j = 0; j < op->n; j++) op->staging[j] = s->values[op->from[j]];
+            if (op->from)
+                for (j = 0; j < op->n; j++) op->staging[j] = s->values[op->from[j]];
             status |= c->set(c->instance, op->vr, op->n, op->staging);
         } else {
             status |= c->get(c->instance, op->vr, op->n, s->values + op->offset);
