@@ -127,6 +127,22 @@ def test_connections_in_any_order_give_the_same_run_on_both_loops(sims, sensor, 
     assert np.array_equal(a.data, b.data) and np.array_equal(a.data, ordered.data)
 
 
+def test_the_three_component_system_as_one_fmu_is_the_gauss_seidel_master(sims, sensor, tmp_path):
+    """ClosedLoop.fmu of the three components copies each connection in the gauss-seidel position of its
+    source (plant, sensor, controller): fmpy's run of it is cosim's gauss-seidel run."""
+    from fmpy import simulate_fmu
+    from cosim.container import build_system_fmu
+    toml = load_scenario(three(tmp_path, sensor, "[sensor]", "bias = [0.2, 0.01, 0.0, 0.0]"),
+                         ["simulation.stop_time=2.0"])
+    values = {f"{c}.{k}": v for c in toml.system.components for k, v in toml.parameters(c).items()}
+    fmu = build_system_fmu(toml.system, tmp_path / "Three.fmu", values, 0.0, 2.0, toml.step)
+    theirs = simulate_fmu(str(fmu), stop_time=2.0, output_interval=toml.step, output=["plant.x[1]", "controller.u[2]"])
+    ours = sims[0].run(toml)
+    assert len(theirs) == len(ours.data)
+    for name in ("plant.x[1]", "controller.u[2]"):
+        assert np.max(np.abs(theirs[name] - ours.column(name))) <= 1e-9, name
+
+
 # ------------------------------------------------------------------ a user's own FMU for a component
 
 def test_a_users_controller_fmu_replaces_the_component(sims, tmp_path):
@@ -291,3 +307,14 @@ def test_an_unconnected_input_without_a_start_runs_once_the_scenario_gives_it_a_
     make, _ = BAD["unconnected input"]
     path = paper_with(tmp_path, make(sensor, tmp_path), "[sensor]", '"x_in[2]" = 0.1')
     assert load_scenario(path).parameters("sensor") == {"x_in[2]": 0.1}
+
+
+def test_a_campaign_varies_the_values_of_any_component_of_its_base_system(sensor, tmp_path):
+    from cosim.campaign_spec import CampaignError, load_campaign
+    base = three(tmp_path, sensor)
+    campaign = tmp_path / "bias.toml"
+    campaign.write_text(f'base = "{base.name}"\n[grid]\n"sensor.bias[1]" = [0.0, 0.1, 0.2]\n')
+    assert [r.values for r in load_campaign(campaign).runs] == [{"sensor.bias[1]": x} for x in (0.0, 0.1, 0.2)]
+    campaign.write_text(f'base = "{base.name}"\n[grid]\n"filter.bias[1]" = [0.0, 0.1]\n')
+    with pytest.raises(CampaignError, match=r"SECTION one of plant, sensor, controller, simulation, metrics"):
+        load_campaign(campaign)
