@@ -192,9 +192,8 @@ def _system(source: str, root: ET.Element, folder: Path) -> System:
     return System(system.get("name", Path(source).stem), components, connections)
 
 
-def read_system(path: str | Path, fmu_dir: Path | None = None) -> System:
+def read_system(path: str | Path) -> System:
     """The components and connections of an .ssp, an unpacked SSP folder or an .ssd (checked by the caller)."""
-    del fmu_dir  # an SSP names its own FMUs
     path = Path(path)
     root, folder = _document(path)
     return _system(str(path), root, folder)

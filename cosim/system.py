@@ -97,36 +97,41 @@ def from_table(table: Any, source: str, fmu_dir: Path | None = None) -> System:
     for key in table:
         if key not in SYSTEM_KEYS:
             raise SystemDescriptionError(f"{where} {key}: unknown key; allowed: {', '.join(sorted(SYSTEM_KEYS))}")
-    base = Path(source).parent
     if "file" in table:
         if set(table) != {"file"}:
-            raise SystemDescriptionError(f"{where} file: names the whole system; leave out components and connections")
+            raise SystemDescriptionError(f"{where} file: names the whole system; leave out components and "
+                                         f"connections")
         from . import ssp
-        return ssp.read_system(base / str(table["file"]), fmu_dir)
-    components = dict(paper_system(fmu_dir).components)
+        return ssp.read_system(Path(source).parent / str(table["file"]))
+    components = _components(table, where, Path(source).parent, fmu_dir)
+    return System(Path(source).stem, components, expand_wiring(components, _wiring(table, where), where))
+
+
+def _components(table: dict[str, Any], where: str, base: Path, fmu_dir: Path | None) -> dict[str, Path]:
+    """The paper's components with the table's replaced or added; only the table's when it has connections."""
     given = table.get("components", {})
     if not isinstance(given, dict) or not all(isinstance(v, str) for v in given.values()):
-        raise SystemDescriptionError(f"{where} components: must map instance names to a model name or an .fmu path, "
-                          f"e.g. {{ controller = \"my/Pid.fmu\" }}")
-    if "connections" in table:
-        components = {}
+        raise SystemDescriptionError(f"{where} components: must map instance names to a model name or an .fmu "
+                                     f"path, e.g. {{ controller = \"my/Pid.fmu\" }}")
+    components = {} if "connections" in table else dict(paper_system(fmu_dir).components)
     for name, what in given.items():
         if not re.fullmatch(r"[A-Za-z_]\w*", name):
             raise SystemDescriptionError(f"{where} components: {name!r} is not an instance name (letters, digits, _)")
         components[name] = base / what if what.endswith(".fmu") else model_path(what, fmu_dir)
     for name, path in components.items():
         if not path.is_file():
-            raise SystemDescriptionError(f"{where} components: {name} = {path}: no such FMU"
-                              + ("; build it with `python build.py`" if path.parent == (fmu_dir or DEFAULT_FMU_DIR)
-                                 else ""))
-    wiring = table.get("connections", None)
+            hint = "; build it with `python build.py`" if path.parent == (fmu_dir or DEFAULT_FMU_DIR) else ""
+            raise SystemDescriptionError(f"{where} components: {name} = {path}: no such FMU{hint}")
+    return components
+
+
+def _wiring(table: dict[str, Any], where: str) -> Any:
+    wiring = table.get("connections")
     if wiring is None:
-        wiring = PAPER_WIRING
-    elif not isinstance(wiring, list) or not all(isinstance(w, str) for w in wiring):
+        return PAPER_WIRING
+    if not isinstance(wiring, list) or not all(isinstance(w, str) for w in wiring):
         raise SystemDescriptionError(f"{where} connections: must be a list of \"a.out -> b.in\" strings")
-    else:
-        wiring = [_split(where, w) for w in wiring]
-    return System(Path(source).stem, components, expand_wiring(components, wiring, where))
+    return [_split(where, w) for w in wiring]
 
 
 def component_names(data: dict[str, Any], source: str) -> list[str]:
@@ -176,15 +181,17 @@ def _elements(components: dict[str, Path], qualified: str) -> list[str] | None:
 
 # ------------------------------------------------------------------ checks
 
+def _bad(where: str, connection: Connection, message: str) -> SystemDescriptionError:
+    return SystemDescriptionError(f"{where}: connection {connection}: {message}")
+
+
 def _variable(system: System, qualified: str, where: str, connection: Connection) -> interface.Variable:
     name, _, var = qualified.partition(".")
     if name not in system.components:
-        raise SystemDescriptionError(f"{where}: connection {connection}: there is no component {name!r} "
-                          f"(components: {', '.join(system.components)})")
+        raise _bad(where, connection, f"there is no component {name!r} (components: {', '.join(system.components)})")
     iface = system.interface(name)
     if var not in iface.variables:
-        raise SystemDescriptionError(f"{where}: connection {connection}: {system.components[name].name} has no "
-                          f"variable {var!r}")
+        raise _bad(where, connection, f"{system.components[name].name} has no variable {var!r}")
     return iface.variables[var]
 
 
@@ -192,46 +199,62 @@ def check_connection(system: System, c: Connection, where: str) -> tuple[interfa
     """One connection: both ends exist, output to input, one type (Real), one unit."""
     s, d = _variable(system, c.start, where, c), _variable(system, c.end, where, c)
     if s.causality != "output":
-        raise SystemDescriptionError(f"{where}: connection {c}: {c.start} is not an output (its causality is {s.causality})")
+        raise _bad(where, c, f"{c.start} is not an output (its causality is {s.causality})")
     if d.causality != "input":
-        raise SystemDescriptionError(f"{where}: connection {c}: {c.end} is not an input (its causality is {d.causality})")
+        raise _bad(where, c, f"{c.end} is not an input (its causality is {d.causality})")
     if s.type != d.type:
-        raise SystemDescriptionError(f"{where}: connection {c}: mismatched types, {c.start} is {s.type} and {c.end} is {d.type}")
+        raise _bad(where, c, f"mismatched types, {c.start} is {s.type} and {c.end} is {d.type}")
     if s.type != "Real":
-        raise SystemDescriptionError(f"{where}: connection {c}: the master couples Real variables, not {s.type}")
+        raise _bad(where, c, f"the master couples Real variables, not {s.type}")
     if s.unit != d.unit:
-        raise SystemDescriptionError(f"{where}: connection {c}: mismatched units, {c.start} is in {s.unit or 'no unit'} and "
-                          f"{c.end} in {d.unit or 'no unit'}")
+        raise _bad(where, c, f"mismatched units, {c.start} is in {s.unit or 'no unit'} and "
+                             f"{c.end} in {d.unit or 'no unit'}")
     return s, d
 
 
 def check(system: System, where: str, values: dict[str, dict[str, Any]] | None = None) -> list[str]:
     """Every check of the module's docstring; returns the components in gauss-seidel order."""
+    _check_components(system, where)
+    fed = _check_connections(system, where)
+    for name in system.components:
+        _check_inputs(system, where, name, fed, (values or {}).get(name, {}))
+    return order(system, where)
+
+
+def _check_components(system: System, where: str) -> None:
     for name, path in system.components.items():
         try:
             iface = interface.read(path)
         except interface.InterfaceError as error:
             raise SystemDescriptionError(f"{where}: component {name!r}: {error}") from None
         if iface.fmi_version != "2.0" or not iface.model_identifier:
-            raise SystemDescriptionError(f"{where}: component {name!r}: {Path(path).name} is not an FMI 2.0 Co-Simulation FMU")
+            raise SystemDescriptionError(f"{where}: component {name!r}: {Path(path).name} is not an FMI 2.0 "
+                                         f"Co-Simulation FMU")
+
+
+def _check_connections(system: System, where: str) -> dict[str, Connection]:
+    """Each connection on its own; returns input -> the one connection that feeds it."""
     fed: dict[str, Connection] = {}
     for c in system.connections:
         check_connection(system, c, where)
         if c.end in fed:
-            raise SystemDescriptionError(f"{where}: connection {c}: {c.end} is already connected ({fed[c.end]})")
+            raise _bad(where, c, f"{c.end} is already connected ({fed[c.end]})")
         fed[c.end] = c
-    for name in system.components:
-        given = (values or {}).get(name, {})
-        for var in given:
-            if f"{name}.{var}" in fed:
-                raise SystemDescriptionError(f"{where}: [{name}] {var}: the connection {fed[f'{name}.{var}']} sets "
-                                             f"this input at every step; a scenario sets only parameters and "
-                                             f"unconnected inputs")
-        for v in system.interface(name).variables.values():
-            if v.causality == "input" and v.start is None and f"{name}.{v.name}" not in fed and v.name not in given:
-                raise SystemDescriptionError(f"{where}: {name}.{v.name}: an input that is neither connected nor given a value "
-                                  f"(connect it, e.g. \"other.out -> {name}.{v.name}\", or set it in [{name}])")
-    return order(system, where)
+    return fed
+
+
+def _check_inputs(system: System, where: str, name: str, fed: dict[str, Connection], given: dict[str, Any]) -> None:
+    """The scenario's values of this component set no connected input, and every input has a value."""
+    for var in given:
+        if f"{name}.{var}" in fed:
+            raise SystemDescriptionError(f"{where}: [{name}] {var}: the connection {fed[f'{name}.{var}']} sets "
+                                         f"this input at every step; a scenario sets only parameters and "
+                                         f"unconnected inputs")
+    for v in system.interface(name).variables.values():
+        if v.causality == "input" and v.start is None and f"{name}.{v.name}" not in fed and v.name not in given:
+            raise SystemDescriptionError(f"{where}: {name}.{v.name}: an input that is neither connected nor "
+                                         f"given a value (connect it, e.g. \"other.out -> {name}.{v.name}\", "
+                                         f"or set it in [{name}])")
 
 
 def _feeds(system: System, c: Connection) -> bool:
@@ -243,7 +266,8 @@ def _feeds(system: System, c: Connection) -> bool:
 
 def order(system: System, where: str = "") -> list[str]:
     """The components in a topological order of their direct-feedthrough dependencies (stable: the
-    declared order where there is a choice); an algebraic loop is a SystemDescriptionError naming a connection on it."""
+    declared order where there is a choice); an algebraic loop is a SystemDescriptionError naming a
+    connection on it."""
     before: dict[str, set[str]] = {n: set() for n in system.components}
     edge: dict[tuple[str, str], Connection] = {}
     for c in system.connections:
@@ -258,8 +282,7 @@ def order(system: System, where: str = "") -> list[str]:
             stuck = [n for n in before if n not in done]
             c = next(x for x in system.connections
                      if x.parts[0] in stuck and x.parts[2] in stuck and (x.parts[0], x.parts[2]) in edge)
-            raise SystemDescriptionError(f"{where}: connection {c}: an algebraic loop: {', '.join(stuck)} depend on each other "
-                              f"through direct feedthrough (break it with a component whose outputs do not depend "
-                              f"on its inputs)")
+            raise _bad(where, c, f"an algebraic loop: {', '.join(stuck)} depend on each other through direct "
+                                 f"feedthrough (break it with a component whose outputs do not depend on its inputs)")
         done.append(ready[0])
     return done
