@@ -39,6 +39,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT))
+from cosim import interface as cosim_interface  # noqa: E402  (the one reader of a modelDescription)
+
 MODEL_DIR = ROOT / "modelDescription"
 SOURCE_DIR = ROOT / "fmu"
 SHARED = "common"          # fmu/common: the FMI layer every model is compiled with
@@ -74,7 +77,7 @@ class Variable:
     causality: str
     variability: str
     description: str
-    start: str | None
+    start: float | int | bool | None     # typed by cosim.interface
     unit: str
     display_unit: str
     min: float
@@ -95,8 +98,12 @@ class Interface:
     arrays: dict[str, tuple[str, tuple[int, ...]]] = field(default_factory=dict)
 
 
+def fail_prefix(path: Path) -> str:
+    return str(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+
+
 def fail(path: Path, message: str) -> None:
-    raise BuildError(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {message}")
+    raise BuildError(f"{fail_prefix(path)}: {message}")
 
 
 # ------------------------------------------------------------------ discovering the models
@@ -147,9 +154,15 @@ def read_interface(path: Path) -> Interface:
     cs = root.find("CoSimulation")
     if cs is None or cs.get("modelIdentifier") != path.stem:
         fail(path, f"CoSimulation/@modelIdentifier must be {path.stem!r} (the file's name)")
-    units = {u.get("name"): {d.get("name") for d in u.findall("DisplayUnit")}
-             for u in root.iterfind("UnitDefinitions/Unit")}
-    variables = [read_variable(path, i, sv) for i, sv in enumerate(root.iterfind("ModelVariables/ScalarVariable"), 1)]
+    try:   # the variables through cosim's one interface reader; the checks below are the build's own
+        read = cosim_interface.parse(path, text.encode("utf-8"))
+    except cosim_interface.InterfaceError as error:
+        raise BuildError(str(error).replace(f"{path}: ", f"{fail_prefix(path)}: ", 1)) from None
+    units = {u.name: {d.name for d in u.display} for u in read.units}
+    variables = [from_interface(path, v) for v in read.variables.values()]
+    names = [sv.get("name") for sv in root.iterfind("ModelVariables/ScalarVariable")]
+    if len(variables) != len(names):
+        fail(path, f"variable {next(n for n in names if names.count(n) > 1)}: the name is used twice")
     interface = Interface(path, text, root, path.stem, variables, units)
     check_index_comments(interface)
     check_variables(interface)
@@ -169,18 +182,12 @@ def check_index_comments(iface: Interface) -> None:
                              f"(its position in ModelVariables); fix or drop the comment")
 
 
-def read_variable(path: Path, index: int, sv: ET.Element) -> Variable:
-    name = sv.get("name") or fail(path, f"ScalarVariable number {index} has no name")
-    typed = [child for child in sv if child.tag in C_TYPES]
-    if len(typed) != 1:
-        fail(path, f"variable {name}: one Real, Integer or Boolean element expected (String is not supported)")
-    t = typed[0]
-    bound = (lambda key, default: float(t.get(key)) if t.get(key) is not None else default)
-    return Variable(
-        index=index, name=name, vr=int(sv.get("valueReference", "-1")), type=t.tag,
-        causality=sv.get("causality", "local"), variability=sv.get("variability", "continuous"),
-        description=sv.get("description", ""), start=t.get("start"), unit=t.get("unit", ""),
-        display_unit=t.get("displayUnit", ""), min=bound("min", -math.inf), max=bound("max", math.inf))
+def from_interface(path: Path, v: cosim_interface.Variable) -> Variable:
+    if not v.name:
+        fail(path, f"ScalarVariable number {v.index} has no name")
+    return Variable(index=v.index, name=v.name, vr=v.vr, type=v.type, causality=v.causality,
+                    variability=v.variability, description=v.description, start=v.start, unit=v.unit,
+                    display_unit=v.display_unit, min=v.min, max=v.max)
 
 
 def check_variables(iface: Interface) -> None:
@@ -242,10 +249,6 @@ def check_array(path: Path, base: str, members: list[Variable]) -> tuple[str, tu
 
 
 def start_value(v: Variable) -> float:
-    if v.type == "Boolean":
-        if v.start not in ("true", "false"):
-            raise BuildError(f"variable {v.name}: Boolean start must be 'true' or 'false', not {v.start!r}")
-        return 1.0 if v.start == "true" else 0.0
     return float(v.start)
 
 
@@ -290,10 +293,8 @@ def check_model_structure(iface: Interface) -> None:
 
 def c_literal(v: Variable) -> str:
     if v.type == "Boolean":
-        return "fmi2True" if v.start == "true" else "fmi2False"
-    if v.type == "Integer":
-        return str(int(v.start))
-    return repr(float(v.start))
+        return "fmi2True" if v.start else "fmi2False"
+    return cosim_interface.text(v.type, v.start)
 
 
 def c_bound(x: float) -> str:
@@ -400,7 +401,7 @@ def final_model_description(iface: Interface, c_files: list[str]) -> str:
 def documentation(iface: Interface) -> str:
     rows = []
     for v in iface.variables:
-        start = v.start if v.start is not None else "(calculated)"
+        start = cosim_interface.text(v.type, v.start) if v.start is not None else "(calculated)"
         unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
         rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
             v.index, v.name, v.vr, v.causality, v.variability, v.type, start, unit, v.description)) + "</tr>")

@@ -101,7 +101,10 @@ def typed(type_: str, raw: str | None) -> Any:
         if raw not in ("true", "false", "1", "0"):
             raise ValueError(f"{raw!r} is not a Boolean (true or false)")
         return raw in ("true", "1")
-    return int(raw) if type_ == "Integer" else float(raw)
+    try:
+        return int(raw) if type_ == "Integer" else float(raw)
+    except ValueError:
+        raise ValueError(f"{raw!r} is not {'an Integer' if type_ == 'Integer' else 'a Real'}") from None
 
 
 def text(type_: str, value: Any) -> str:
@@ -125,6 +128,11 @@ def read(path: str | Path) -> Interface:
 def _read(path: str, mtime_ns: int) -> Interface:
     del mtime_ns  # part of the cache key only
     return _parse(Path(path), _xml_text(Path(path)))
+
+
+def parse(path: Path, xml: bytes) -> Interface:
+    """The interface in a modelDescription's text (build.py reads its source XML this way), not cached."""
+    return _parse(path, xml)
 
 
 def _xml_text(path: Path) -> bytes:

@@ -318,3 +318,14 @@ def test_a_campaign_varies_the_values_of_any_component_of_its_base_system(sensor
     campaign.write_text(f'base = "{base.name}"\n[grid]\n"filter.bias[1]" = [0.0, 0.1]\n')
     with pytest.raises(CampaignError, match=r"SECTION one of plant, sensor, controller, simulation, metrics"):
         load_campaign(campaign)
+
+
+@pytest.mark.parametrize("edit, words", [
+    (lambda t: t.replace('start="6.804"', 'start="six"', 1), "variable m: start 'six' is not a Real"),
+    (lambda t: t.replace('name="l"', 'name="m"', 1), "variable m: the name is used twice"),
+])
+def test_build_reads_the_xml_through_the_one_interface_reader_and_names_the_fault(tmp_path, edit, words):
+    bad = tmp_path / "RiseController.xml"
+    bad.write_text(edit((ROOT / "modelDescription" / "RiseController.xml").read_text()))
+    with pytest.raises(build.BuildError, match=re.escape(words)):
+        build.read_interface(bad)
