@@ -95,6 +95,9 @@ def test_the_three_component_system_runs_from_an_ssp_as_from_toml(sims, sensor, 
     overrides = ["simulation.stop_time=2.0", f'simulation.coupling="{coupling}"']
     toml = load_scenario(three(tmp_path, sensor, "[sensor]", "bias = [0.1, 0.0, 0.0, 0.0]"), overrides)
     package = ssp.write_ssp(toml, tmp_path / "three.ssp")
+    ssd = zipfile.ZipFile(package).read("SystemStructure.ssd").decode()
+    assert f'<oms:FixedStepMaster description="oms-ma" stepSize="{toml.step!r}"/>' in ssd
+    assert f'<osp:FixedStepAlgorithm baseStepSize="{toml.step!r}"/>' in ssd
     back = load_scenario(package)
     assert back.coupling == coupling and back.order == toml.order
     assert list(back.system.components) == ["plant", "sensor", "controller"]
@@ -158,6 +161,22 @@ def test_a_users_controller_fmu_replaces_the_component(sims, tmp_path):
     assert np.array_equal(a.data, b.data)
 
 
+def test_a_controller_that_declares_no_output_dependencies_still_runs_the_plant_first(sims, tmp_path):
+    ensure_fmus()
+    mine = tmp_path / "Undeclared.fmu"
+    with zipfile.ZipFile(paper_system().components["controller"]) as src, zipfile.ZipFile(mine, "w") as dst:
+        for info in src.infolist():
+            data = src.read(info)
+            if info.filename == "modelDescription.xml":
+                data = re.sub(rb"<Outputs>.*?</Outputs>", b"", data, flags=re.S)
+            dst.writestr(info, data)
+    path = paper_with(tmp_path, f'\n[system]\ncomponents = {{ controller = "{mine.name}" }}\n')
+    undeclared = load_scenario(path, ["simulation.stop_time=2.0"])
+    assert undeclared.order == ["plant", "controller"]
+    a, b = sims[0].run(undeclared), sims[0].run(scenario("paper", "simulation.stop_time=2.0"))
+    assert np.array_equal(a.data, b.data)
+
+
 # ------------------------------------------------------------------ the schedule of an exchange
 
 def test_the_papers_exchange_is_the_sequence_of_calls_it_always_was():
@@ -210,6 +229,9 @@ BAD = {
                           .replace('"plant.x -> sensor.x_in"', '"plant.x[1] -> sensor.x_in[1]"'),
                           ["sensor.x_in[2]", "neither connected nor given a value"]),
     "algebraic loop": (lambda s, t: two_sensors(s), ["a.x[1] -> b.x_in[1]", "algebraic loop"]),
+    "input connected twice": (lambda s, t: THREE.format(sensor=s.as_posix()).replace(
+        '"controller.u -> plant.u"', '"controller.u -> plant.u", "plant.x[1] -> controller.x[1]"'),
+                              ["plant.x[1] -> controller.x[1]", "controller.x[1] is already connected (sensor.x[1]"]),
 }
 
 
