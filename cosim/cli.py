@@ -62,11 +62,12 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one scenario: trajectory.csv, metrics.json, errors.png, inputs.png",
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
                                      "paper's two figures; print the metrics table.")
-    run.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
+    run.add_argument("scenario", help="scenario file (TOML), or an SSP package (.ssp) or SystemStructure (.ssd), "
+                                      "e.g. scenarios/paper.toml, build/paper.ssp")
     run.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario file name without .toml>)")
     run.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
-                     help="override one value for this run, e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], "
-                          "simulation.step=5e-4 (repeatable)")
+                     help="override one value for this run, COMPONENT.NAME, simulation.NAME or metrics.NAME, "
+                          "e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], simulation.step=5e-4 (repeatable)")
     run.add_argument("--no-plots", action="store_true", help="skip errors.png and inputs.png")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(handler=_run)
