@@ -30,7 +30,6 @@ from .errors import ScenarioError, SystemDescriptionError
 from .system import System
 
 COUPLINGS = ("gauss-seidel", "jacobi")
-FMU_SECTIONS = system_.PAPER_MODELS    # the paper's components: instance name -> model
 TOP_KEYS = {"name", "description", "simulation", "system", "metrics", "output"}   # and one table per component
 SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
 METRICS_KEYS = {"after", "band", "input_limit"}
@@ -90,11 +89,6 @@ def _settable(path: Path) -> dict[str, ParameterInfo]:
     """What a scenario may set on this FMU: its parameters and its inputs (those no connection feeds)."""
     return {v.name: ParameterInfo(v.name, v.type, v.min, v.max)
             for v in interface_.read(path).variables.values() if v.causality in ("parameter", "input")}
-
-
-def interface(fmu: Path) -> dict[str, ParameterInfo]:
-    """The parameters (element names) a scenario may set on this FMU."""
-    return {n: p for n, p in _settable(fmu).items() if interface_.read(fmu).variables[n].causality == "parameter"}
 
 
 def _fail(source: str, key: str, message: str) -> None:

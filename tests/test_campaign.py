@@ -18,10 +18,10 @@ import pytest
 
 import cosim.campaign_tasks
 import cosim.interface
-import cosim.scenario
 from cosim import campaign_table, metrics, text, verify
 from cosim.campaign import _connect, load_campaign, prepare_output, run_campaign, tasks
 from cosim.campaign_spec import CampaignError
+from cosim.system import PAPER_MODELS
 from cosim.campaign_table import comparable
 from cosim.campaign_tasks import METRIC_COLUMNS, execute
 from cosim.fmu import DEFAULT_FMU_DIR, FMUError
@@ -301,7 +301,7 @@ def test_one_number_format_and_one_table_aligner():
 
 def test_a_scenario_reads_each_fmu_description_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
     ensure_fmus()
-    fmus = {s: tmp_path / f"{m}.fmu" for s, m in cosim.scenario.FMU_SECTIONS.items()}
+    fmus = {s: tmp_path / f"{m}.fmu" for s, m in PAPER_MODELS.items()}
     for path in fmus.values():
         shutil.copy(DEFAULT_FMU_DIR / path.name, path)
     reads: list[str] = []
