@@ -19,7 +19,7 @@ import pandas as pd
 
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .channels import CHANNELS
+from .channels import CHANNELS, ERROR_UNITS
 from .text import number, table as aligned
 
 
@@ -131,7 +131,7 @@ def summary(campaign: Campaign, table: pd.DataFrame, width: int = 100) -> str:
             ("max |e| after, max", "max_error_after", "max"),
             ("peak |u| (N), max", "peak_input", "max"),
             ("t above limit (s), max", "time_above_limit", "max")]
-    header = ["over the OK runs", *(f"{c} ({u})" for c, u in zip(CHANNELS, ("m", "deg", "deg", "deg")))]
+    header = ["over the OK runs", *(f"{c} ({u})" for c, u in zip(CHANNELS, ERROR_UNITS))]
     body = []
     for label, metric, how in rows:
         cells = []
