@@ -16,7 +16,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, calloc, free)
 from fmpy.logging import addLoggerProxy
-from fmpy.model_description import ModelDescription, ScalarVariable, read_model_description
+
+from cosim import interface
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 LAST_SUCCESSFUL_TIME, TERMINATED = 2, 3   # fmi2StatusKind
@@ -25,34 +26,35 @@ PLANT, CONTROLLER = "QuadrotorPlant", "RiseController"
 
 @dataclass(frozen=True)
 class Fmu:
-    """A built FMU, extracted once."""
+    """A built FMU, extracted once; its interface read by cosim.interface (typed start values)."""
     path: Path
     unzipdir: Path
-    md: ModelDescription
+    iface: interface.Interface
 
     @property
     def name(self) -> str:
-        return self.md.coSimulation.modelIdentifier
+        return self.iface.model_identifier
 
-    def var(self, name: str) -> ScalarVariable:
-        return self._by_name()[name]
+    @property
+    def guid(self) -> str:
+        return self.iface.guid
+
+    def var(self, name: str) -> interface.Variable:
+        return self.iface.variables[name]
 
     def vr(self, name: str) -> int:
-        return self.var(name).valueReference
+        return self.var(name).vr
 
-    def variables(self, causality: str | None = None, type_: str | None = None) -> list[ScalarVariable]:
-        return [v for v in self.md.modelVariables
+    def variables(self, causality: str | None = None, type_: str | None = None) -> list[interface.Variable]:
+        return [v for v in self.iface.variables.values()
                 if (causality is None or v.causality == causality) and (type_ is None or v.type == type_)]
-
-    def _by_name(self) -> dict[str, ScalarVariable]:
-        return {v.name: v for v in self.md.modelVariables}
 
 
 def load_fmu(path: Path, unzip_root: Path) -> Fmu:
     unzipdir = unzip_root / path.stem
     with zipfile.ZipFile(path) as archive:
         archive.extractall(unzipdir)
-    return Fmu(path, unzipdir, read_model_description(str(path)))
+    return Fmu(path, unzipdir, interface.read(path))
 
 
 # fmpy's native proxy formats the variadic message but keeps ONE Python logger
@@ -101,7 +103,7 @@ class Instance:
             v = self.fmu.var(name)
             setter = {"Real": self.slave.setReal, "Integer": self.slave.setInteger,
                       "Boolean": self.slave.setBoolean}[v.type]
-            setter([v.valueReference], [value])
+            setter([v.vr], [value])
 
     def get(self, names: Iterable[str]) -> np.ndarray:
         return np.array([self.get1(n) for n in names], dtype=float)
@@ -110,7 +112,7 @@ class Instance:
         v = self.fmu.var(name)
         getter = {"Real": self.slave.getReal, "Integer": self.slave.getInteger,
                   "Boolean": self.slave.getBoolean}[v.type]
-        return float(getter([v.valueReference])[0])
+        return float(getter([v.vr])[0])
 
     def reals(self, vrs: list[int]) -> np.ndarray:
         return np.array(self.slave.getReal(vrs))
@@ -132,7 +134,7 @@ class Instance:
 
 
 def instantiate(fmu: Fmu, name: str = "instance", logging_on: bool = False) -> Instance:
-    slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=str(fmu.unzipdir),
+    slave = FMU2Slave(guid=fmu.guid, unzipDirectory=str(fmu.unzipdir),
                       modelIdentifier=fmu.name, instanceName=name)
     callbacks, log = capturing_callbacks()
     slave.instantiate(callbacks=callbacks, loggingOn=logging_on)

@@ -221,7 +221,7 @@ def test_out_of_range_parameters_are_refused_naming_the_range(fmus, new, model, 
     inst.slave.setupExperiment(startTime=0.0)
     inst.slave.enterInitializationMode()
     setter = inst.slave.setInteger if isinstance(value, int) else inst.slave.setReal
-    assert inst.status_of(setter, [fmus[model].var(name).valueReference], [value]) == ERROR
+    assert inst.status_of(setter, [fmus[model].var(name).vr], [value]) == ERROR
     assert f"Variable {name} = " in inst.last() and f"is outside its range {allowed}" in inst.last()
 
 

@@ -102,7 +102,7 @@ def test_instantiate_refuses_null_and_foreign_arguments(fmus, new, model):
     inst = new(fmu, init=False)
     instantiate = inst.slave._functions["fmi2Instantiate"]
     callbacks, log = capturing_callbacks()
-    guid, where = fmu.md.guid.encode(), fmu.unzipdir.as_uri().encode()
+    guid, where = fmu.guid.encode(), fmu.unzipdir.as_uri().encode()
     assert instantiate(b"x", 1, guid, where, None, 0, 0) is None
     assert instantiate(None, 1, guid, where, ctypes.byref(callbacks), 0, 0) is None
     assert log[-1][2] == "fmi2Instantiate: Argument instanceName must be a non-empty string."
@@ -127,8 +127,8 @@ def test_unknown_value_references(fmus, new, model):
     assert inst.status_of(inst.slave.getString, [0]) == ERROR
     assert "has no String variables" in inst.last()
     real = fmus[model].variables("parameter", "Real")[0]
-    assert inst.status_of(inst.slave.getInteger, [real.valueReference]) == ERROR
-    assert inst.last() == (f"fmi2GetInteger: Value reference {real.valueReference} is the Real variable "
+    assert inst.status_of(inst.slave.getInteger, [real.vr]) == ERROR
+    assert inst.last() == (f"fmi2GetInteger: Value reference {real.vr} is the Real variable "
                            f"{real.name}, not a Integer.")
 
 
@@ -141,13 +141,13 @@ def test_nan_and_inf_into_every_input_and_parameter(fmus, new, model, bad):
     inst.slave.enterInitializationMode()
     for v in fmu.variables("parameter", "Real") + fmu.variables("input", "Real"):
         before = inst.get1(v.name)
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
+        assert inst.status_of(inst.slave.setReal, [v.vr], [bad]) == ERROR
         assert inst.last().startswith(f"fmi2SetReal: Variable {v.name} cannot be set to ")
         assert inst.last().endswith("inputs and parameters must be finite.")
         assert inst.get1(v.name) == before
     inst.slave.exitInitializationMode()
     for v in fmu.variables("input", "Real"):
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
+        assert inst.status_of(inst.slave.setReal, [v.vr], [bad]) == ERROR
         assert v.name in inst.last()
     assert _doStep(inst) == OK
 

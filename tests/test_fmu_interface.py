@@ -31,17 +31,16 @@ def test_every_variable_is_readable_and_finite(fmus, new, model):
         assert all(math.isfinite(x) for x in values.values()), values
     for v in fmu.variables():
         if v.start is not None:
-            start = {"true": 1.0, "false": 0.0}.get(v.start, None)
-            assert in_init[v.name] == (float(v.start) if start is None else start), v.name
+            assert in_init[v.name] == float(v.start), v.name
 
 
 def _changed(v):
     """A valid value other than the start value: the check that a write lands."""
     if v.type == "Boolean":
-        return v.start != "true"
+        return not v.start
     if v.type == "Integer":
-        return 1 - int(v.start) if v.max is not None else int(v.start) + 1
-    return float(v.start) * 1.01 + 0.001
+        return 1 - v.start if math.isfinite(v.max) else v.start + 1
+    return v.start * 1.01 + 0.001
 
 
 @pytest.mark.parametrize("model", MODELS)
@@ -62,7 +61,7 @@ def test_outputs_and_locals_are_refused_with_a_sentence(fmus, new, model):
     fmu = fmus[model]
     inst = new(fmu)
     for v in fmu.variables("output") + fmu.variables("local"):
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [0.0]) == ERROR
+        assert inst.status_of(inst.slave.setReal, [v.vr], [0.0]) == ERROR
         kind = "an output" if v.causality == "output" else "a local variable"
         assert f"fmi2SetReal: Variable {v.name} is {kind} and cannot be set." == inst.last()
 
@@ -75,7 +74,7 @@ def test_fixed_parameters_are_refused_after_initialization(fmus, new, model):
         assert v.variability == "fixed"
         setter = {"Real": inst.slave.setReal, "Integer": inst.slave.setInteger, "Boolean": inst.slave.setBoolean}[v.type]
         before = inst.get1(v.name)
-        assert inst.status_of(setter, [v.valueReference], [_changed(v)]) == ERROR
+        assert inst.status_of(setter, [v.vr], [_changed(v)]) == ERROR
         assert f"Variable {v.name} is a fixed parameter" in inst.last()
         assert inst.get1(v.name) == before
 
@@ -85,7 +84,7 @@ def test_inputs_stay_writable_after_initialization(fmus, new, model):
     fmu = fmus[model]
     inst = new(fmu)
     for v in fmu.variables("input"):
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [0.05]) == OK
+        assert inst.status_of(inst.slave.setReal, [v.vr], [0.05]) == OK
         assert inst.get1(v.name) == 0.05
     inst.slave.doStep(0.0, 0.001)
 
@@ -99,5 +98,4 @@ def test_reset_returns_to_the_start_values(fmus, new, model):
     inst.slave.setupExperiment(startTime=0.0)
     inst.slave.enterInitializationMode()
     for v in fmu.variables("parameter") + fmu.variables("input"):
-        start = {"true": 1.0, "false": 0.0}.get(v.start)
-        assert inst.get1(v.name) == (float(v.start) if start is None else start)
+        assert inst.get1(v.name) == float(v.start)
