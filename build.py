@@ -1,6 +1,15 @@
 #!/usr/bin/env python3
 """Build the project's FMUs from modelDescription/ and fmu/.
 
+Models are discovered, not listed: every modelDescription/<Model>.xml is
+built with the sources of fmu/common and of its own folder fmu/<folder>/,
+the first of these that exists: the model's name in lower case
+(fmu/quadrotorplant), its first CamelCase word (QuadrotorPlant -> fmu/quadrotor,
+PidController -> fmu/pid, SmcController -> fmu/smc), its last word
+(QuadrotorPlant -> fmu/plant, RiseController -> fmu/controller). A new
+model is its XML and its folder; an XML without a folder, or a folder that no
+XML claims, is an error naming it.
+
 modelDescription/<Model>.xml is the one source of truth of each interface.
 From it this script checks the interface (causalities, start values, ranges,
 units, ModelStructure), derives the GUID from the file's content, generates
@@ -32,9 +41,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent
-MODELS = {"QuadrotorPlant": "plant", "RiseController": "controller",
-          "PidController": "pid",
-          "SmcController": "smc"}
+sys.path.insert(0, str(ROOT))
+from cosim import interface as cosim_interface  # noqa: E402  (the one reader of a modelDescription)
+
+MODEL_DIR = ROOT / "modelDescription"
+SOURCE_DIR = ROOT / "fmu"
+SHARED = "common"          # fmu/common: the FMI layer every model is compiled with
+CAMEL_RE = re.compile(r"[A-Z][a-z0-9]*|[a-z0-9]+")
+INDEX_COMMENT_RE = re.compile(r"<!--\s*index\s+(\d+)\s*-->\s*<ScalarVariable\s+name=\"([^\"]+)\"")
 GUID_PLACEHOLDER = "@GUID@"
 GUID_NAMESPACE = uuid.UUID("6f1c2b9e-3d7a-4e55-9a61-7b0c1d2e3f40")
 C_TYPES = {"Real": "double", "Integer": "fmi2Integer", "Boolean": "fmi2Boolean"}
@@ -65,7 +79,7 @@ class Variable:
     causality: str
     variability: str
     description: str
-    start: str | None
+    start: float | int | bool | None     # typed by cosim.interface
     unit: str
     display_unit: str
     min: float
@@ -86,8 +100,45 @@ class Interface:
     arrays: dict[str, tuple[str, tuple[int, ...]]] = field(default_factory=dict)
 
 
+def fail_prefix(path: Path) -> str:
+    return str(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path)
+
+
 def fail(path: Path, message: str) -> None:
-    raise BuildError(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {message}")
+    raise BuildError(f"{fail_prefix(path)}: {message}")
+
+
+# ------------------------------------------------------------------ discovering the models
+
+def folder_candidates(model: str) -> list[str]:
+    """Where a model's sources may be, in the order tried (see the module's docstring)."""
+    words = CAMEL_RE.findall(model)
+    names = [model.lower()] + ([words[0].lower(), words[-1].lower()] if words else [])
+    return list(dict.fromkeys(names))
+
+
+def discover(model_dir: Path = MODEL_DIR, source_dir: Path = SOURCE_DIR) -> dict[Path, Path]:
+    """modelDescription/<Model>.xml -> fmu/<folder>/ of every model; BuildError for an XML without a
+    folder or a folder without an XML."""
+    found: dict[Path, Path] = {}
+    for xml in sorted(model_dir.glob("*.xml")):
+        tried = folder_candidates(xml.stem)
+        folder = next((source_dir / n for n in tried if n != SHARED and (source_dir / n).is_dir()), None)
+        if folder is None:
+            fail(xml, f"no source folder for model {xml.stem}: looked for "
+                      f"{', '.join(f'fmu/{n}/' for n in tried)}")
+        twin = next((x for x, f in found.items() if f == folder), None)
+        if twin is not None:
+            fail(xml, f"models {twin.stem} and {xml.stem} both map to fmu/{folder.name}/: give one its own folder "
+                      f"(fmu/{folder_candidates(twin.stem)[1]}/ or fmu/{tried[1]}/)")
+        found[xml] = folder
+    claimed = set(found.values())
+    for folder in sorted(p for p in source_dir.iterdir() if p.is_dir() and p.name != SHARED):
+        if folder not in claimed and any(folder.glob("*.c")):
+            fail(folder, f"no modelDescription/<Model>.xml maps to this folder (a model named "
+                         f"{folder.name.capitalize()}<Word>, <Word>{folder.name.capitalize()} or "
+                         f"{folder.name.capitalize()} would)")
+    return found
 
 
 # ------------------------------------------------------------------ reading and checking
@@ -105,28 +156,40 @@ def read_interface(path: Path) -> Interface:
     cs = root.find("CoSimulation")
     if cs is None or cs.get("modelIdentifier") != path.stem:
         fail(path, f"CoSimulation/@modelIdentifier must be {path.stem!r} (the file's name)")
-    units = {u.get("name"): {d.get("name") for d in u.findall("DisplayUnit")}
-             for u in root.iterfind("UnitDefinitions/Unit")}
-    variables = [read_variable(path, i, sv) for i, sv in enumerate(root.iterfind("ModelVariables/ScalarVariable"), 1)]
+    try:   # the variables through cosim's one interface reader; the checks below are the build's own
+        read = cosim_interface.parse(path, text.encode("utf-8"))
+    except cosim_interface.InterfaceError as error:
+        raise BuildError(str(error).replace(f"{path}: ", f"{fail_prefix(path)}: ", 1)) from None
+    units = {u.name: {d.name for d in u.display} for u in read.units}
+    variables = [from_interface(path, v) for v in read.variables.values()]
+    names = [sv.get("name") for sv in root.iterfind("ModelVariables/ScalarVariable")]
+    if len(variables) != len(names):
+        fail(path, f"variable {next(n for n in names if names.count(n) > 1)}: the name is used twice")
     interface = Interface(path, text, root, path.stem, variables, units)
+    check_index_comments(interface)
     check_variables(interface)
     check_model_structure(interface)
     interface.guid = "{" + str(uuid.uuid5(GUID_NAMESPACE, hashlib.sha256(text.encode()).hexdigest())) + "}"
     return interface
 
 
-def read_variable(path: Path, index: int, sv: ET.Element) -> Variable:
-    name = sv.get("name") or fail(path, f"ScalarVariable number {index} has no name")
-    typed = [child for child in sv if child.tag in C_TYPES]
-    if len(typed) != 1:
-        fail(path, f"variable {name}: one Real, Integer or Boolean element expected (String is not supported)")
-    t = typed[0]
-    bound = (lambda key, default: float(t.get(key)) if t.get(key) is not None else default)
-    return Variable(
-        index=index, name=name, vr=int(sv.get("valueReference", "-1")), type=t.tag,
-        causality=sv.get("causality", "local"), variability=sv.get("variability", "continuous"),
-        description=sv.get("description", ""), start=t.get("start"), unit=t.get("unit", ""),
-        display_unit=t.get("displayUnit", ""), min=bound("min", -math.inf), max=bound("max", math.inf))
+def check_index_comments(iface: Interface) -> None:
+    """A comment `<!-- index N -->` before a ScalarVariable is optional (build.py counts the indices that
+    ModelStructure uses); one that is there must be right, so that no hand-kept number can drift."""
+    index = {v.name: v.index for v in iface.variables}
+    for match in INDEX_COMMENT_RE.finditer(iface.text):
+        said, name = int(match.group(1)), match.group(2)
+        if index.get(name) != said:
+            fail(iface.path, f"variable {name}: the comment says index {said}, its index is {index.get(name)} "
+                             f"(its position in ModelVariables); fix or drop the comment")
+
+
+def from_interface(path: Path, v: cosim_interface.Variable) -> Variable:
+    if not v.name:
+        fail(path, f"ScalarVariable number {v.index} has no name")
+    return Variable(index=v.index, name=v.name, vr=v.vr, type=v.type, causality=v.causality,
+                    variability=v.variability, description=v.description, start=v.start, unit=v.unit,
+                    display_unit=v.display_unit, min=v.min, max=v.max)
 
 
 def check_variables(iface: Interface) -> None:
@@ -188,10 +251,6 @@ def check_array(path: Path, base: str, members: list[Variable]) -> tuple[str, tu
 
 
 def start_value(v: Variable) -> float:
-    if v.type == "Boolean":
-        if v.start not in ("true", "false"):
-            raise BuildError(f"variable {v.name}: Boolean start must be 'true' or 'false', not {v.start!r}")
-        return 1.0 if v.start == "true" else 0.0
     return float(v.start)
 
 
@@ -236,10 +295,8 @@ def check_model_structure(iface: Interface) -> None:
 
 def c_literal(v: Variable) -> str:
     if v.type == "Boolean":
-        return "fmi2True" if v.start == "true" else "fmi2False"
-    if v.type == "Integer":
-        return str(int(v.start))
-    return repr(float(v.start))
+        return "fmi2True" if v.start else "fmi2False"
+    return cosim_interface.text(v.type, v.start)
 
 
 def c_bound(x: float) -> str:
@@ -373,7 +430,7 @@ def default_source(iface: Interface, v: Variable, scenario: dict[str, str]) -> s
     """Where a parameter's default comes from, and what the paper's scenario sets instead."""
     paper = (v.base or v.name) in PAPER_VALUES.get(iface.model, set())
     set_by = scenario.get(v.name)
-    changed = set_by is not None and float(set_by) != float(v.start or "nan")
+    changed = set_by is not None and float(set_by) != (math.nan if v.start is None else float(v.start))
     if paper and not changed:
         return "the paper's value (Section V)"
     if paper:
@@ -381,13 +438,15 @@ def default_source(iface: Interface, v: Variable, scenario: dict[str, str]) -> s
     if changed:
         return f"not in the paper: scenarios/paper.toml sets {set_by}"
     return "not in the paper: a reading or an addition, neutral or off by default"
-def model_notes(iface: Interface) -> str:
+
+
+def model_notes(model_folder: Path) -> str:
     """fmu/<model>/notes.html, the model's own paragraphs of its documentation, if it has one."""
-    notes = ROOT / "fmu" / MODELS[iface.model] / "notes.html"
+    notes = model_folder / "notes.html"
     return notes.read_text(encoding="utf-8") if notes.exists() else ""
 
 
-def documentation(iface: Interface) -> str:
+def documentation(iface: Interface, model_folder: Path) -> str:
     scenario = paper_scenario_values(iface.model)
     sections = []
     for causality in CAUSALITY_ORDER:
@@ -396,19 +455,19 @@ def documentation(iface: Interface) -> str:
             continue
         rows = []
         for v in members:
-            start = v.start if v.start is not None else "(calculated)"
+            start = cosim_interface.text(v.type, v.start) if v.start is not None else "(calculated)"
             unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
             source = default_source(iface, v, scenario) if causality == "parameter" else ""
             rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
-                v.name, v.vr, v.variability, v.type, start, unit, source, v.description)) + "</tr>")
+                v.index, v.name, v.vr, v.variability, v.type, start, unit, source, v.description)) + "</tr>")
         sections.append(f"""<h2>{causality}s ({len(members)})</h2>
-<table><tr><th>name</th><th>value reference</th><th>variability</th><th>type</th><th>default</th>
+<table><tr><th>index (ModelStructure)</th><th>name</th><th>value reference</th><th>variability</th><th>type</th><th>default</th>
 <th>unit</th><th>where the default comes from</th><th>description</th></tr>
 {chr(10).join(rows)}
 </table>""")
     desc = html.escape(iface.root.get("description", ""))
     starts = {v.name: v.start for v in iface.variables}
-    differs = [n for n in scenario if n in starts and float(scenario[n]) != float(starts[n] or "nan")]
+    differs = [n for n in scenario if n in starts and float(scenario[n]) != (math.nan if starts[n] is None else float(starts[n]))]
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{iface.model}</title>
 <style>body{{font-family:sans-serif;margin:2em}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}
@@ -426,7 +485,7 @@ defaults here: {html.escape(", ".join(differs)) or "nothing"}.</p>
 internal steps of at most h_int. Every variable is listed, locals too: an importer reads a local
 with fmi2GetReal by its value reference (fmpy's <code>info</code> lists only parameters, inputs and
 outputs; cosim records inputs, outputs and locals as columns named <code>{DOC_SECTIONS.get(iface.model, "model")}.NAME</code>).</p>
-{model_notes(iface)}
+{model_notes(model_folder)}
 {chr(10).join(sections)}
 </body></html>
 """
@@ -443,11 +502,11 @@ def fmi_headers() -> Path:
     return Path(fmpy.__file__).parent / "c-code"
 
 
-def stage_sources(iface: Interface, stage: Path) -> list[str]:
+def stage_sources(iface: Interface, model_folder: Path, stage: Path) -> list[str]:
     """Copy every source the FMU carries into one flat folder; return its C files."""
     stage.mkdir(parents=True)
     layout = hashlib.sha256(iface.text.encode())
-    for folder in (ROOT / "fmu" / "common", ROOT / "fmu" / MODELS[iface.model]):
+    for folder in (SOURCE_DIR / SHARED, model_folder):
         for source in sorted(folder.glob("*.[ch]")):
             if (stage / source.name).exists():
                 fail(source, f"two source files are named {source.name}; the FMU's sources/ is flat")
@@ -477,12 +536,13 @@ def check_exports(binary: Path) -> None:
         raise BuildError(f"{binary.name} exports symbols other than fmi2 functions: {foreign}")
 
 
-def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
+def build_fmu(xml: Path, model_folder: Path, out_dir: Path, work: Path, sanitize: bool = False) -> Path:
+    """build/fmus/<Model>.fmu from its XML and its model folder (with fmu/common)."""
     iface = read_interface(xml)
     stage = work / iface.model / "sources"
     if stage.parent.exists():
         shutil.rmtree(stage.parent)
-    c_files = stage_sources(iface, stage)
+    c_files = stage_sources(iface, model_folder, stage)
     binary = work / iface.model / "binaries" / "linux64" / f"{iface.model}.so"
     compile_binary(stage, c_files, binary, sanitize)
     check_exports(binary)
@@ -490,7 +550,7 @@ def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
         build_win64_binary(stage, c_files, work / iface.model / "binaries" / "win64" / f"{iface.model}.dll")
     (work / iface.model / "modelDescription.xml").write_text(final_model_description(iface, c_files))
     (work / iface.model / "documentation").mkdir()
-    (work / iface.model / "documentation" / "index.html").write_text(documentation(iface))
+    (work / iface.model / "documentation" / "index.html").write_text(documentation(iface, model_folder))
     out_dir.mkdir(parents=True, exist_ok=True)
     fmu = out_dir / f"{iface.model}.fmu"
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
@@ -603,8 +663,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or ROOT / "build" / ("fuzz/fmus" if args.fuzz else "fmus-sanitize" if sanitize else "fmus")
     work = ROOT / "build" / ("stage-sanitize" if sanitize else "stage")
     try:
-        for model in MODELS:
-            fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, sanitize)
+        for xml, folder in discover().items():
+            fmu = build_fmu(xml, folder, out, work, sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
         if args.fuzz:
             print(f"built {build_fuzzer(ROOT / 'build' / 'fuzz' / 'fmi_fuzz').relative_to(ROOT)}")

@@ -9,7 +9,7 @@ from typing import Any
 
 _API = {"Simulator": "master", "RunResult": "master", "RunMetrics": "metrics", "compute_metrics": "metrics",
         "load_scenario": "run", "run_scenario": "run", "simulate": "run", "Scenario": "scenario",
-        "ScenarioError": "scenario", "read_trajectory": "results", "read_units": "results"}
+        "ScenarioError": "errors", "read_trajectory": "results", "read_units": "results"}
 _NAMES = {"compute_metrics": "compute"}
 
 __all__ = ["Simulator", "RunResult", "RunMetrics", "Scenario", "ScenarioError",

@@ -29,8 +29,9 @@ from typing import Any
 from . import metrics as metrics_
 from .fmu import FMUError
 from .master import Simulator
-from .metrics import CHANNELS, ChannelMetrics, compute
-from .compare import controller_fmus, scenario_with
+from .channels import CHANNELS
+from .metrics import ChannelMetrics, compute
+from .compare import scenario_with
 from .scenario import Scenario, ScenarioError, apply_overrides, parse
 
 # ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics
@@ -73,15 +74,15 @@ def simulator(fmu_dir: str | None, controller: str = "rise") -> Simulator:
     sim = _SIMULATORS.get(key)
     if sim is None:
         folder = Path(fmu_dir) if fmu_dir else None
-        sim = _SIMULATORS[key] = Simulator(folder, fmus=controller_fmus(controller, folder))
+        sim = _SIMULATORS[key] = Simulator(folder)
     return sim
 
 
 def run_scenario(data: dict[str, Any], overrides: list[str], source: str, controller: str,
-                 fmus: dict[str, Path], fmu_dir: Path | None = None) -> Scenario:
+                 fmu_dir: Path | None = None) -> Scenario:
     """One run's checked scenario: the base tables with its overrides, `controller` in the loop."""
     data = apply_overrides(data, overrides)
-    return parse(data, source, fmus) if controller == "rise" else scenario_with(controller, data, source, fmu_dir)
+    return parse(data, source, fmu_dir) if controller == "rise" else scenario_with(controller, data, source, fmu_dir)
 
 
 def forget_simulator(fmu_dir: str | None, controller: str = "rise") -> None:
@@ -108,8 +109,7 @@ def execute(task: Task) -> dict[str, Any]:
     metrics = dict.fromkeys(METRIC_COLUMNS, math.nan)
     try:
         sim = simulator(task.fmu_dir, task.controller)
-        scenario = run_scenario(task.base_data, list(task.overrides), task.base_source, task.controller, sim.fmus,
-                                Path(task.fmu_dir) if task.fmu_dir else None)
+        scenario = run_scenario(task.base_data, list(task.overrides), task.base_source, task.controller, sim.fmu_dir)
         m = compute(sim.run(scenario))
         row.update(status=m.status, message=m.message, end_time=m.end_time)
         metrics.update({name: float(getattr(m, name)) for name in RUN_FIELDS})

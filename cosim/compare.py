@@ -23,6 +23,7 @@ and its default epsilon = 0.5 (Assumption 4 with the paper's 20-50 %).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,13 +31,13 @@ from typing import Any
 
 import numpy as np
 
+from . import interface as interface_
 from . import metrics as metrics_
-from .fmu import fmu_path
 from .master import RunResult, Simulator
 from .metrics import CHANNELS, RunMetrics, metric_rows, status_line
 from .results import _json_safe
-from .scenario import (ELEMENT_RE, FMU_SECTIONS, Scenario, ScenarioError, apply_overrides, interface, parse,
-                       read_toml)
+from .scenario import ELEMENT_RE, Scenario, ScenarioError, apply_overrides, parse, read_toml
+from .system import System, model_path, paper_system
 from .text import table as aligned
 
 # Short name -> model (modelDescription/<Model>.xml, build/fmus/<Model>.fmu).
@@ -104,44 +105,51 @@ def _own_section(data: dict[str, Any], name: str, overrides: list[str]) -> dict[
     return apply_overrides({"controller": dict(section)}, renamed)["controller"]
 
 
-def _check_own(source: str, name: str, own: dict[str, Any], fmus: dict[str, Path]) -> None:
+def _check_own(source: str, name: str, own: dict[str, Any], system: System, fmu_dir: Path | None) -> None:
     """A [pid]/[smc]/[rise] section alone against its controller, its errors naming that section."""
     try:
-        parse({"controller": own}, source, fmus)
+        parse({"controller": own}, source, fmu_dir, system=system)
     except ScenarioError as error:
         raise ScenarioError(str(error).replace("[controller]", f"[{name}]", 1)) from None
 
 
 @dataclass
 class Plan:
-    """One controller's run: its FMUs, its checked scenario, what it was given and what not."""
-    fmus: dict[str, Path]
+    """One controller's run: its system, its checked scenario, what it was given and what not."""
+    system: System
     scenario: Scenario
     parameters: dict[str, Any]
     skipped: list[str]
 
 
-def controller_fmus(name: str, fmu_dir: Path | None = None) -> dict[str, Path]:
-    """The loop's FMUs with controller `name` (rise, pid, smc)."""
-    return {"plant": fmu_path(FMU_SECTIONS["plant"], fmu_dir), "controller": fmu_path(CONTROLLERS[name], fmu_dir)}
+def controller_system(name: str, fmu_dir: Path | None = None) -> System:
+    """The paper's loop with controller `name` (rise, pid, smc) in the controller's place, same wiring."""
+    paper = paper_system(fmu_dir)
+    return dataclasses.replace(paper, name=f"{paper.name}-{name}",
+                               components={**paper.components, "controller": model_path(CONTROLLERS[name], fmu_dir)})
+
+
+def _settable(path: Path) -> dict[str, interface_.Variable]:
+    """The controller's parameters and inputs by element name, with their typed start values."""
+    return {n: v for n, v in interface_.read(path).variables.items() if v.causality in ("parameter", "input")}
 
 
 def controller_plan(name: str, data: dict[str, Any], source: str, own: dict[str, Any] | None = None,
                     fmu_dir: Path | None = None) -> Plan:
     """The scenario tables data (RiseController's [controller], no [rise]/[pid]/[smc] tables) with
     controller `name` in RiseController's place: the keys it has, the gain rule, then own."""
-    rise_fmus = controller_fmus("rise", fmu_dir)
-    base = parse(data, source, rise_fmus)               # the scenario as `cosim run` reads it
-    fmus = controller_fmus(name, fmu_dir)
+    rise = controller_system("rise", fmu_dir)
+    base = parse(data, source, fmu_dir, system=rise)    # the scenario as `cosim run` reads it
+    system = controller_system(name, fmu_dir)
     own = own or {}
-    _check_own(source, name, own, fmus)
-    params = interface(fmus["controller"])
-    rise_defaults = {n: info.start for n, info in interface(rise_fmus["controller"]).items()}
+    _check_own(source, name, own, system, fmu_dir)
+    params = _settable(system.components["controller"])
+    rise_defaults = {n: v.start for n, v in _settable(rise.components["controller"]).items()}
     written = data.get("controller", {})
     section = {k: v for k, v in written.items() if _has(k, params)} | \
         baseline_gains(name, base.controller, rise_defaults) | own
-    scenario = parse({**data, "controller": section, "output": {}}, source, fmus)
-    return Plan(fmus, scenario, scenario.controller, sorted(k for k in written if not _has(k, params)))
+    scenario = parse({**data, "controller": section, "output": {}}, source, fmu_dir, system=system)
+    return Plan(system, scenario, scenario.controller, sorted(k for k in written if not _has(k, params)))
 
 
 def without_own_sections(raw: dict[str, Any]) -> dict[str, Any]:
@@ -172,7 +180,7 @@ def compare(path: str | Path, names: list[str] | tuple[str, ...] = DEFAULT, over
     plans = plan(path, list(names), overrides, fmu_dir)
     runs, measured = {}, {}
     for name, p in plans.items():
-        with Simulator(fmus=p.fmus, native=native) as sim:
+        with Simulator(fmu_dir, native=native) as sim:
             runs[name] = sim.run(p.scenario)
         measured[name] = metrics_.compute(runs[name])
     first = next(iter(plans.values())).scenario

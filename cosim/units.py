@@ -15,8 +15,9 @@ import re
 from dataclasses import dataclass
 from typing import Any, Iterable
 
+from .channels import ERROR_UNITS
+
 # The units [metrics] and [simulation] values are kept in (a bare number is in these).
-ERROR_UNITS = ("m", "deg", "deg", "deg")            # z, phi, theta, psi: the plant's x[i] as displayed
 METRIC_UNITS: dict[str, tuple[str, ...]] = {"after": ("s",), "band": ERROR_UNITS, "input_limit": ("N",) * 4}
 SIMULATION_UNITS = {"start_time": "s", "stop_time": "s", "step": "s"}
 OUTPUT_UNITS = {"interval": "s"}

@@ -6,7 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from cosim.errors import EXIT_CODES
+from cosim.exits import EXIT_CODES
 
 ROOT = Path(__file__).resolve().parent.parent
 PYTHON = sys.executable

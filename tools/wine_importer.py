@@ -34,7 +34,7 @@ if str(ROOT) not in sys.path:
 
 import build  # noqa: E402  (the cross-compiler and its flags: one place)
 from cosim.fmu import fmu_path  # noqa: E402
-from cosim.scenario import FMU_SECTIONS, Scenario  # noqa: E402
+from cosim.scenario import Scenario  # noqa: E402
 
 SOURCE = ROOT / "tools" / "win64_importer" / "fmi2_importer.c"
 WORK = ROOT / "build" / "win64"
@@ -201,7 +201,8 @@ def run_plan(text: str, plan: Path, out_csv: Path) -> subprocess.CompletedProces
 
 def run(scenario: Scenario, out_csv: Path, fmu_dir: Path | None = None) -> subprocess.CompletedProcess:
     """Run the scenario's closed loop under Wine."""
-    models = [extract_model(section, fmu_path(model, fmu_dir)) for section, model in FMU_SECTIONS.items()]
+    del fmu_dir   # the scenario's system names its FMUs
+    models = [extract_model(name, scenario.system.components[name]) for name in scenario.order]
     return run_plan(plan_text(scenario, models), WORK / f"{scenario.name}.plan", out_csv)
 
 
