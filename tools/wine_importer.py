@@ -33,7 +33,6 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 import build  # noqa: E402  (the cross-compiler and its flags: one place)
-from cosim.fmu import fmu_path  # noqa: E402
 from cosim.scenario import Scenario  # noqa: E402
 
 SOURCE = ROOT / "tools" / "win64_importer" / "fmi2_importer.c"
