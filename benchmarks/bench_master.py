@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
-from closed_loop_c import build_fmu_loop, seconds, write_config  # noqa: E402
+from closed_loop_c import build_fmu_loop, paper_loop, seconds, write_config  # noqa: E402
 from cosim.master import Simulator  # noqa: E402
 from cosim.run import load_scenario  # noqa: E402
 from cosim.scenario import Scenario  # noqa: E402
@@ -40,17 +40,17 @@ def best(fn, repeat: int) -> float:
 
 def fmpy_loop(sim: Simulator, scenario: Scenario) -> None:
     """What a user writes first: fmpy's FMU2Slave methods, one call per operation, a list of rows."""
-    loop = sim.loop
-    p = FMU2Slave(guid=sim.plant.model_description.guid, unzipDirectory=sim.plant.slave.unzipDirectory,
+    plant, controller, plant_names, controller_names = paper_loop(sim, scenario)
+    p = FMU2Slave(guid=plant.interface.guid, unzipDirectory=plant.slave.unzipDirectory,
                   modelIdentifier="QuadrotorPlant", instanceName="p2")
-    c = FMU2Slave(guid=sim.controller.model_description.guid, unzipDirectory=sim.controller.slave.unzipDirectory,
+    c = FMU2Slave(guid=controller.interface.guid, unzipDirectory=controller.slave.unzipDirectory,
                   modelIdentifier="RiseController", instanceName="c2")
-    vr_p = {n: v.vr for n, v in sim.plant.variables.items()}
-    vr_c = {n: v.vr for n, v in sim.controller.variables.items()}
-    out = [vr_p[n] for n in loop.plant_names[:8]]
-    inp = [vr_c[n] for n in loop.plant_names[:8]]
+    vr_p = {n: v.vr for n, v in plant.variables.items()}
+    vr_c = {n: v.vr for n, v in controller.variables.items()}
+    out = [vr_p[n] for n in plant_names[:8]]
+    inp = [vr_c[n] for n in plant_names[:8]]
     u_c, u_p = [vr_c[f"u[{i}]"] for i in range(1, 5)], [vr_p[f"u[{i}]"] for i in range(1, 5)]
-    rec_p, rec_c = [vr_p[n] for n in loop.plant_names], [vr_c[n] for n in loop.controller_names]
+    rec_p, rec_c = [vr_p[n] for n in plant_names], [vr_c[n] for n in controller_names]
     for f, params, vrs in ((p, scenario.plant, vr_p), (c, scenario.controller, vr_c)):
         f.instantiate()
         f.setupExperiment(startTime=0.0)

@@ -59,21 +59,27 @@ def build_floor(work: Path) -> Path:
     return exe
 
 
+def paper_loop(sim, scenario):
+    """The two instances of the paper's system and the variables the master records of each, in its order."""
+    fmus, names = sim.fmus(scenario.system), sim.loop(scenario).layout.names
+    return fmus["plant"], fmus["controller"], list(names["plant"]), list(names["controller"])
+
+
 def write_config(sim, scenario, path: Path, steps: int | None = None) -> Path:
     """The configuration of both programs for `scenario` on the Simulator's FMUs (steps: the first n only)."""
-    loop = sim.loop
-    vr_p = {n: v.vr for n, v in sim.plant.variables.items()}
-    vr_c = {n: v.vr for n, v in sim.controller.variables.items()}
-    lines = [f"{sim.plant.library_path} {sim.plant.model_description.guid}",
-             f"{sim.controller.library_path} {sim.controller.model_description.guid}",
-             f"{steps if steps is not None else scenario.steps} {scenario.step!r} {len(loop.plant_names)} "
-             f"{len(loop.controller_names)}",
-             " ".join(str(vr_p[n]) for n in loop.plant_names[:8]),
-             " ".join(str(vr_c[n]) for n in loop.plant_names[:8]),
+    plant, controller, plant_names, controller_names = paper_loop(sim, scenario)
+    vr_p = {n: v.vr for n, v in plant.variables.items()}
+    vr_c = {n: v.vr for n, v in controller.variables.items()}
+    lines = [f"{plant.library_path} {plant.interface.guid}",
+             f"{controller.library_path} {controller.interface.guid}",
+             f"{steps if steps is not None else scenario.steps} {scenario.step!r} {len(plant_names)} "
+             f"{len(controller_names)}",
+             " ".join(str(vr_p[n]) for n in plant_names[:8]),
+             " ".join(str(vr_c[n]) for n in plant_names[:8]),
              " ".join(str(vr_p[f"u[{i}]"]) for i in range(1, 5)),
-             " ".join(str(vr_p[n]) for n in loop.plant_names),
-             " ".join(str(vr_c[n]) for n in loop.controller_names)]
-    for prefix, params, vrs, fmu in (("p", scenario.plant, vr_p, sim.plant), ("c", scenario.controller, vr_c, sim.controller)):
+             " ".join(str(vr_p[n]) for n in plant_names),
+             " ".join(str(vr_c[n]) for n in controller_names)]
+    for prefix, params, vrs, fmu in (("p", scenario.plant, vr_p, plant), ("c", scenario.controller, vr_c, controller)):
         for name, value in params.items():
             kind = fmu.variables[name].type
             if kind == "Boolean":

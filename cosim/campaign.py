@@ -86,17 +86,16 @@ class CampaignResult:
 def validate(campaign: Campaign, fmu_dir: Path | None = None, controller: str = "rise") -> None:
     """Check every grid value, each distribution's ends and each [set] value against the scenario
     parser and the FMUs' own initialisation, before any run: a fault names the campaign file and key."""
-    from .compare import controller_fmus
     from .master import Simulator
     base_data = _base_data(campaign)
     first = campaign.runs[0].values if campaign.runs else {}
-    with Simulator(fmu_dir, fmus=controller_fmus(controller, fmu_dir)) as sim:
+    with Simulator(fmu_dir) as sim:
         for where, key, value in probe_values(campaign):
             values = dict(campaign.fixed) | first | {key: value}
             overrides = [f"{k}={toml_value(v)}" for k, v in values.items()]
             source = str(campaign.base)
             try:
-                scenario = run_scenario(base_data, overrides, source, controller, sim.fmus, fmu_dir)
+                scenario = run_scenario(base_data, overrides, source, controller, sim.fmu_dir)
                 check_metrics_window(scenario)
                 sim.prepare(scenario)
             except ScenarioError as error:

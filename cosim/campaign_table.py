@@ -19,7 +19,8 @@ import pandas as pd
 
 from .campaign_spec import Campaign, CampaignError
 from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .metrics import CHANNELS, ERROR_UNITS, FINAL_FRACTION
+from .channels import CHANNELS, ERROR_UNITS
+from .metrics import FINAL_FRACTION
 from .text import number, table as aligned
 
 

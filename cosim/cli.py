@@ -7,9 +7,8 @@ import sys
 from pathlib import Path
 
 from . import interrupt
-from .scenario import ScenarioError
-from .errors import (EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, WriteError, blame_override,
-                     describe, show_traceback)
+from .errors import ScenarioError, WriteError
+from .exits import EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, blame_override, describe, show_traceback
 from .outdir import check_writable
 
 
@@ -135,11 +134,12 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one scenario: trajectory (Parquet, CSV or .mat), metrics.json, errors.png, inputs.png",
                          description="Run one scenario file (TOML) and write its trajectory, metrics and the "
                                      "paper's two figures; print the metrics table.")
-    run.add_argument("scenario", help="scenario file, e.g. scenarios/paper.toml")
+    run.add_argument("scenario", help="scenario file (TOML), or an SSP package (.ssp) or SystemStructure (.ssd), "
+                                      "e.g. scenarios/paper.toml, build/paper.ssp")
     run.add_argument("--out", metavar="DIR", help="output folder (default results/<scenario file name without .toml>)")
     run.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
-                     help="override one value for this run, e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], "
-                          "simulation.step=5e-4 (repeatable)")
+                     help="override one value for this run, COMPONENT.NAME, simulation.NAME or metrics.NAME, "
+                          "e.g. plant.b[2]=0.3, controller.k1=[2,6,3,3], simulation.step=5e-4 (repeatable)")
     run.add_argument("--output-variables", metavar="PATTERN", nargs="+",
                      help="variables to write, names or glob patterns, e.g. 'plant.x*' 'controller.u[1]'; "
                           "'all' for every recorded variable (default: the FMUs' outputs and locals)")
@@ -219,7 +219,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
-    except Exception as error:   # noqa: BLE001 - every failure is one line and an exit status (cosim.errors)
+    except Exception as error:   # noqa: BLE001 - every failure is one line and an exit status (cosim.exits)
         if show_traceback():
             raise
         code, line = describe(blame_override(error, getattr(args, "scenario", ""), args.set))

@@ -14,13 +14,10 @@ from typing import Callable
 
 import numpy as np
 
+from .channels import CHANNEL_LABELS, CHANNELS, ERROR_UNITS, N_DOF, elements  # noqa: F401 (CHANNEL_LABELS for plots)
 from .master import RunResult
 from .text import number, table as aligned
 
-from .units import ERROR_UNITS
-
-CHANNELS = ("z", "phi", "theta", "psi")
-CHANNEL_LABELS = {"z": "z", "phi": "φ (phi)", "theta": "θ (theta)", "psi": "ψ (psi)"}   # for pictures
 INPUT_UNIT = "N"   # every u_i, as the paper plots them
 FINAL_FRACTION = 0.25   # the final window: the last quarter of the run (a campaign's "holds" needs |e| <= band there)
 TO_DISPLAY = (1.0, 180.0 / math.pi, 180.0 / math.pi, 180.0 / math.pi)
@@ -91,12 +88,13 @@ def _true_x(result: RunResult, i: int) -> np.ndarray:
 
 def errors(result: RunResult) -> np.ndarray:
     """e1 of the true state per channel in display units (m, deg), shape (rows, 4)."""
-    e = np.column_stack([_true_x(result, i) - result.column(f"controller.x_d[{i}]") for i in range(1, 5)])
+    x_d = elements("controller.x_d")
+    e = np.column_stack([_true_x(result, i + 1) - result.column(x_d[i]) for i in range(N_DOF)])
     return e * np.array(TO_DISPLAY)
 
 
 def inputs(result: RunResult) -> np.ndarray:
-    return np.column_stack([result.column(f"controller.u[{i}]") for i in range(1, 5)])
+    return np.column_stack([result.column(name) for name in elements("controller.u")])
 
 
 def settling_time(t: np.ndarray, e: np.ndarray, band: float) -> float | None:

@@ -1,7 +1,11 @@
 """Scenario files (TOML): what one closed-loop run sets, checked before anything runs.
 
-A scenario names FMU parameters by their modelDescription names, either one
-element (``"b[2]" = 0.5``) or a whole array (``b = [0.8, 0.5, 0.7, 0.6]``).
+A scenario runs a system (cosim/system.py: the paper's plant and controller
+unless its [system] table names another). Each component has a table of its
+own, named after the component, in which the scenario sets that FMU's
+parameters (and inputs that no connection feeds) by their modelDescription
+names, either one element (``"b[2]" = 0.5``) or a whole array
+(``b = [0.8, 0.5, 0.7, 0.6]``).
 Every fault is one ScenarioError that names the file, the key and what is
 allowed. The physical checks (m > 0, ...) belong to the FMUs themselves: the
 master runs their initialisation before the first step and reports their
@@ -20,23 +24,22 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from . import interface as interface_
 from . import output, tomlfile, units
+from . import system as system_
+from .channels import N_DOF, READ_PER_CHANNEL, elements
+from .errors import ScenarioError, SystemDescriptionError
+from .system import System
 
 COUPLINGS = ("gauss-seidel", "jacobi")
-FMU_SECTIONS = {"plant": "QuadrotorPlant", "controller": "RiseController"}
-TOP_KEYS = {"name", "description", "simulation", "plant", "controller", "metrics", "output"}
+TOP_KEYS = {"name", "description", "simulation", "system", "metrics", "output"}   # and one table per component
 SIMULATION_KEYS = {"start_time", "stop_time", "step", "coupling"}
 METRICS_KEYS = {"after", "band", "input_limit"}
-OVERRIDE_SECTIONS = {"plant", "controller", "simulation", "metrics", "output"}   # what --set may change
 RECORDED = ("input", "output", "local")   # what the master records at each communication point
 ELEMENT_RE = re.compile(r"^(\w+)\[(\d+)(?:,(\d+))?\]$")
 MAX_STEPS = 10_000_000                    # communication points of one run: each is a row of the record
 FMI_INTEGER = (-2**31, 2**31 - 1)         # fmi2Integer is a C int
 MAX_DEPTH = 16                            # nesting of tables and arrays; a scenario needs 3, a campaign 4
-
-
-class ScenarioError(ValueError):
-    """A scenario that cannot run; the message names the file and the key."""
 
 
 @dataclass
@@ -55,10 +58,11 @@ class Scenario:
     stop_time: float
     step: float
     coupling: str
-    plant: dict[str, Any]            # modelDescription element name -> value
-    controller: dict[str, Any]
+    values: dict[str, dict[str, Any]]    # component -> {modelDescription element name: value}
     metrics: MetricsConfig
     output: output.OutputConfig      # what is written: variables, points, format (cosim.output)
+    system: System = field(default_factory=system_.paper_system)
+    order: list[str] = field(default_factory=list)   # the components in gauss-seidel order (system.order)
 
     @property
     def steps(self) -> int:
@@ -68,8 +72,17 @@ class Scenario:
     def variables(self) -> list[str] | None:
         return self.output.variables
 
-    def parameters(self, section: str) -> dict[str, Any]:
-        return self.plant if section == "plant" else self.controller
+    def parameters(self, component: str) -> dict[str, Any]:
+        return self.values.get(component, {})
+
+    @property
+    def plant(self) -> dict[str, Any]:
+        """The values of the component in the plant's role (metrics and Theorem 1 read it by this name)."""
+        return self.parameters("plant")
+
+    @property
+    def controller(self) -> dict[str, Any]:
+        return self.parameters("controller")
 
 
 @dataclass(frozen=True)
@@ -81,46 +94,10 @@ class ParameterInfo:
     start: Any = None     # the modelDescription's start value, typed
 
 
-@dataclass(frozen=True)
-class Interface:
-    """What parse needs of one FMU's modelDescription, kept per process (see _interface)."""
-    parameters: dict[str, ParameterInfo]    # what a scenario may set, by element name
-    recorded: frozenset[str]                # the Real variables the master records
-    model: Any = None                       # fmpy's ModelDescription: units, descriptions (cosim.units, cosim.output)
-
-
-@functools.cache
-def _interface(path: str, mtime_ns: int) -> Interface:
-    """Read one FMU's modelDescription once per process (and again only if the file changed): a
-    campaign parses a scenario per run, and a zip read + XML parse per run costs more than the check."""
-    del mtime_ns  # part of the cache key only
-    parameters, recorded = {}, set()
-    from fmpy import read_model_description   # here: the CLI's --help loads no fmpy
-    read = read_model_description(path)
-    for v in read.modelVariables:
-        if v.causality == "parameter":
-            lo = float(v.min) if v.min is not None else -math.inf
-            hi = float(v.max) if v.max is not None else math.inf
-            parameters[v.name] = ParameterInfo(v.name, v.type, lo, hi, _start(v.type, v.start))
-        if v.type == "Real" and v.causality in RECORDED:
-            recorded.add(v.name)
-    return Interface(parameters, frozenset(recorded), read)
-
-
-def _start(type_: str, text: str | None) -> Any:
-    if text is None:
-        return None
-    return str(text).lower() == "true" if type_ == "Boolean" else int(text) if type_ == "Integer" else float(text)
-
-
-def _read(fmu: Path) -> Interface:
-    """The cached interface, keyed by the file's mtime so that a rebuilt FMU is read again."""
-    return _interface(str(Path(fmu).resolve()), os.stat(fmu).st_mtime_ns)
-
-
-def interface(fmu: Path) -> dict[str, ParameterInfo]:
-    """The parameters (element names) a scenario may set on this FMU (a copy: the cache stays intact)."""
-    return dict(_read(fmu).parameters)
+def _settable(path: Path) -> dict[str, ParameterInfo]:
+    """What a scenario may set on this FMU: its parameters and its inputs (those no connection feeds)."""
+    return {v.name: ParameterInfo(v.name, v.type, v.min, v.max, v.start)
+            for v in interface_.read(path).variables.values() if v.causality in ("parameter", "input")}
 
 
 def _fail(source: str, key: str, message: str) -> None:
@@ -229,32 +206,70 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
     return config
 
 
-def _models(fmus: dict[str, Path]) -> dict[str, Any]:
-    """fmpy's ModelDescription of each section's FMU, from the per-process cache."""
-    return {section: _read(path).model for section, path in fmus.items()}
+@functools.cache
+def _model_description(path: str, mtime_ns: int) -> Any:
+    """fmpy's ModelDescription of one FMU (unit and display-unit definitions, descriptions), once per process."""
+    del mtime_ns  # part of the cache key only
+    from fmpy import read_model_description   # here: the CLI's --help loads no fmpy
+    return read_model_description(path)
 
 
-def _with_units(source: str, data: dict[str, Any], fmus: dict[str, Path]) -> dict[str, Any]:
+def _models(system: System) -> dict[str, Any]:
+    """fmpy's ModelDescription of each component's FMU (cosim.units and cosim.output read units from it)."""
+    return {c: _model_description(str(Path(p).resolve()), os.stat(p).st_mtime_ns)
+            for c, p in system.components.items()}
+
+
+def _with_units(source: str, data: dict[str, Any], system: System) -> dict[str, Any]:
     """Values written with a unit ("5.73 deg") as bare numbers in the value's own unit (cosim.units)."""
     try:
-        return units.resolve(data, _models(fmus))
+        return units.resolve(data, _models(system))
     except units.UnitError as error:
         raise ScenarioError(f"{source}: {error}") from None
 
 
-def _output(source: str, table: dict[str, Any], fmus: dict[str, Path], step: float) -> output.OutputConfig:
+def _output(source: str, table: dict[str, Any], system: System, step: float) -> output.OutputConfig:
     try:
-        return output.parse(table, _models(fmus), step)
+        return output.parse(table, _models(system), step)
     except output.OutputError as error:
         raise ScenarioError(f"{source}: [output] {error}") from None
 
 
-def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
-    """A checked Scenario from the TOML's tables; fmus maps 'plant'/'controller' to .fmu paths."""
-    _check_keys(source, "", data, TOP_KEYS)
-    data = _with_units(source, data, fmus)
+def _check_recorded(source: str, system: System) -> None:
+    """The metrics and plots read plant.x, controller.x_d and controller.u: a system without them cannot be
+    measured, which is said here, before any step, rather than after the run."""
+    for base in READ_PER_CHANNEL:
+        for name in elements(base):
+            component, _, variable = name.partition(".")
+            if component not in system.components or variable not in system.interface(component).names(RECORDED):
+                _fail(source, "[system]", f"{name} is not recorded: the metrics and plots read "
+                                          f"{', '.join(f'{b}[1..{N_DOF}]' for b in READ_PER_CHANNEL)} (a controller "
+                                          f"FMU records its reference x_d as a local or an output)")
+
+
+def _system(data: dict[str, Any], source: str, fmu_dir: Path | None) -> System:
+    if "system" not in data:
+        return system_.paper_system(fmu_dir)
+    return system_.from_table(data["system"], source, fmu_dir)
+
+
+def parse(data: dict[str, Any], source: str, fmu_dir: Path | None = None, system: System | None = None) -> Scenario:
+    """A checked Scenario from the TOML's tables. The system is `system`, or the one the tables name, or the
+    paper's; its model names are looked up in fmu_dir (build/fmus by default)."""
+    try:
+        system = system or _system(data, source, fmu_dir)
+        data = _with_units(source, data, system)
+        for component in system.components:
+            if not isinstance(data.get(component, {}), dict):
+                _fail(source, f"[{component}]", "must be a table")
+        values = {c: _flatten(source, c, data.get(c, {}), _settable(path)) for c, path in system.components.items()}
+        order = system_.check(system, source, values)
+        _check_recorded(source, system)
+        _check_keys(source, "", data, TOP_KEYS | set(system.components))
+    except (SystemDescriptionError, interface_.InterfaceError) as error:
+        raise ScenarioError(str(error)) from None
     sim = data.get("simulation", {})
-    for table_name in ("simulation", "plant", "controller", "metrics", "output"):
+    for table_name in ("simulation", "metrics", "output"):
         if not isinstance(data.get(table_name, {}), dict):
             _fail(source, f"[{table_name}]", "must be a table")
     _check_keys(source, "[simulation] ", sim, SIMULATION_KEYS)
@@ -273,7 +288,6 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     coupling = sim.get("coupling", "gauss-seidel")
     if coupling not in COUPLINGS:
         _fail(source, "[simulation] coupling", f"{coupling!r} is not one of {', '.join(COUPLINGS)}")
-    sections = {s: _flatten(source, s, data.get(s, {}), interface(fmus[s])) for s in FMU_SECTIONS}
     name = data.get("name", Path(source).stem)
     if not isinstance(name, str) or not re.fullmatch(r"[\w.-]+", name):
         _fail(source, "name", f"must be a word (letters, digits, . _ -), not {name!r}")
@@ -281,9 +295,9 @@ def parse(data: dict[str, Any], source: str, fmus: dict[str, Path]) -> Scenario:
     if not isinstance(description, str):
         _fail(source, "description", "must be a string")
     return Scenario(name=name, description=description, source=source, start_time=start, stop_time=stop,
-                    step=step, coupling=coupling, plant=sections["plant"], controller=sections["controller"],
+                    step=step, coupling=coupling, values=values,
                     metrics=_metrics(source, data.get("metrics", {})),
-                    output=_output(source, data.get("output", {}), fmus, step))
+                    output=_output(source, data.get("output", {}), system, step), system=system, order=order)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -301,16 +315,17 @@ def parse_override(text: str) -> tuple[str, Any]:
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
-    """A copy of the TOML tables with each --set applied to its section."""
+    """A copy of the TOML tables with each --set applied to its section (a component's, simulation or
+    metrics; whether a component of that name exists is parse's check, which knows the system)."""
     data = copy.deepcopy(data)
     for text in overrides:
         key, value = parse_override(text)
         section, _, name = key.partition(".")
         if not name:
-            raise ScenarioError(f"--set {text!r}: name the section: plant.NAME, controller.NAME, "
-                                f"simulation.NAME, metrics.NAME or output.NAME")
-        if section not in OVERRIDE_SECTIONS:
-            raise ScenarioError(f"--set {text!r}: {_allowed(section, OVERRIDE_SECTIONS)}")
+            raise ScenarioError(f"--set {text!r}: name the section: COMPONENT.NAME (plant.NAME, "
+                                f"controller.NAME, ...), simulation.NAME, metrics.NAME or output.NAME")
+        if section in ("system", "name", "description") or not re.fullmatch(r"[A-Za-z_]\w*", section):
+            raise ScenarioError(f"--set {text!r}: {section!r} is not a component, simulation, metrics or output")
         if not isinstance(data.setdefault(section, {}), dict):
             raise ScenarioError(f"--set {text!r}: the scenario's {section} is {data[section]!r}, "
                                 f"not a table [{section}]")
@@ -333,6 +348,6 @@ def read_toml(path: Path, what: str, error: type[ScenarioError] = ScenarioError)
     return tomlfile.read(path, what, error, MAX_DEPTH)
 
 
-def load(path: str | Path, fmus: dict[str, Path], overrides: list[str] | None = None) -> Scenario:
+def load(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
     path = Path(path)
-    return parse(apply_overrides(read_toml(path, "scenario"), overrides or []), str(path), fmus)
+    return parse(apply_overrides(read_toml(path, "scenario"), overrides or []), str(path), fmu_dir)

@@ -17,10 +17,11 @@ import pandas as pd
 import pytest
 
 import cosim.campaign_tasks
-import cosim.scenario
+import cosim.interface
 from cosim import campaign_table, metrics, text, verify
 from cosim.campaign import _connect, load_campaign, prepare_output, run_campaign, tasks
 from cosim.campaign_spec import CampaignError
+from cosim.system import PAPER_MODELS
 from cosim.campaign_table import comparable
 from cosim.campaign_tasks import METRIC_COLUMNS, execute
 from cosim.fmu import DEFAULT_FMU_DIR, FMUError
@@ -300,16 +301,16 @@ def test_one_number_format_and_one_table_aligner():
 
 def test_a_scenario_reads_each_fmu_description_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
     ensure_fmus()
-    fmus = {s: tmp_path / f"{m}.fmu" for s, m in cosim.scenario.FMU_SECTIONS.items()}
+    fmus = {s: tmp_path / f"{m}.fmu" for s, m in PAPER_MODELS.items()}
     for path in fmus.values():
         shutil.copy(DEFAULT_FMU_DIR / path.name, path)
     reads: list[str] = []
-    real = cosim.scenario.read_model_description
-    monkeypatch.setattr(cosim.scenario, "read_model_description", lambda p: reads.append(p) or real(p))
+    real = cosim.interface._parse
+    monkeypatch.setattr(cosim.interface, "_parse", lambda p, xml: reads.append(str(p)) or real(p, xml))
     data = tomllib.loads((SCENARIOS / "paper.toml").read_text()) | {"output": {"variables": ["plant.x[1]"]}}
     for _ in range(3):
-        scenario = parse(data, "paper.toml", fmus)
+        scenario = parse(data, "paper.toml", tmp_path)
     assert len(reads) == 2 and scenario.variables == ["plant.x[1]"]
     os.utime(fmus["plant"], ns=(0, os.stat(fmus["plant"]).st_mtime_ns + 1))   # rebuilt: read again
-    parse(data, "paper.toml", fmus)
+    parse(data, "paper.toml", tmp_path)
     assert len(reads) == 3 and reads[-1] == str(fmus["plant"].resolve())

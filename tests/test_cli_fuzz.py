@@ -17,7 +17,7 @@ import pytest
 import cosim.campaign_spec
 import cosim.scenario
 from cosim.campaign import _connect
-from cosim.errors import EXIT_BUG, EXIT_CODES
+from cosim.exits import EXIT_BUG, EXIT_CODES
 
 from cli_fuzz import case, describe, problems, run, seed_files
 from cosim_support import ensure_fmus

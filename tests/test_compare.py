@@ -15,7 +15,6 @@ import pytest
 from cosim import metrics as metrics_
 from cosim.cli import main
 from cosim.compare import Comparison, compare, parse_controllers, table
-from cosim.fmu import fmu_path
 from cosim.master import Simulator
 from cosim.run import load_scenario, simulate
 from cosim.scenario import ScenarioError, load
@@ -53,10 +52,9 @@ def run_alone(model: str, tmp_path: Path, controller: str) -> metrics_.RunMetric
     text = (SCENARIOS / "paper.toml").read_text()
     text = text[:text.index("[controller]")] + "[controller]\n" + controller + text[text.index("\n[metrics]"):]
     path = tmp_path / f"{model}.toml"
-    path.write_text(text)
-    fmus = {"plant": fmu_path("QuadrotorPlant"), "controller": fmu_path(model)}
-    scenario = load(path, fmus, SHORT)
-    with Simulator(fmus=fmus) as sim:
+    path.write_text(text + f'\n[system]\ncomponents = {{ controller = "{model}" }}\n')
+    scenario = load(path, SHORT)
+    with Simulator() as sim:
         return metrics_.compute(sim.run(scenario))
 
 
