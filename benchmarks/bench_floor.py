@@ -70,7 +70,7 @@ def main() -> int:
             scenario = load_scenario(path)
             config = write_config(sim, scenario, work / "config.txt")
             n = scenario.steps
-            print(f"{scenario.name}: {n} steps of {scenario.step * 1e3:g} ms, {len(sim.loop.columns)} columns recorded "
+            print(f"{scenario.name}: {n} steps of {scenario.step * 1e3:g} ms, {len(sim.loop(scenario).columns)} columns recorded "
                   f"each step; wall: best of {args.repeat}")
             wall = {}
             for name, exe in programs.items():
