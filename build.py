@@ -459,9 +459,9 @@ def documentation(iface: Interface, model_folder: Path) -> str:
             unit = v.unit + (f" (shown in {v.display_unit})" if v.display_unit else "")
             source = default_source(iface, v, scenario) if causality == "parameter" else ""
             rows.append("<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
-                v.index, v.name, v.vr, v.variability, v.type, start, unit, source, v.description)) + "</tr>")
+                v.name, v.vr, v.index, v.variability, v.type, start, unit, source, v.description)) + "</tr>")
         sections.append(f"""<h2>{causality}s ({len(members)})</h2>
-<table><tr><th>index (ModelStructure)</th><th>name</th><th>value reference</th><th>variability</th><th>type</th><th>default</th>
+<table><tr><th>name</th><th>value reference</th><th>index (ModelStructure)</th><th>variability</th><th>type</th><th>default</th>
 <th>unit</th><th>where the default comes from</th><th>description</th></tr>
 {chr(10).join(rows)}
 </table>""")

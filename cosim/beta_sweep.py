@@ -79,7 +79,8 @@ def default_values(report: theorem.Report) -> list[float]:
 
 
 def with_beta(scenario: Scenario, c: float) -> Scenario:
-    return replace(scenario, controller={**scenario.controller, **{f"beta[{i}]": c for i in range(1, 5)}})
+    values = {**scenario.values, "controller": {**scenario.controller, **{f"beta[{i}]": c for i in range(1, 5)}}}
+    return replace(scenario, values=values)
 
 
 def beta_sweep(scenario: Scenario, report: theorem.Report, values: list[float] | None = None,

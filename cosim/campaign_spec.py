@@ -274,7 +274,11 @@ def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | No
     for table in ("set", "grid", "random"):
         if not isinstance(data.get(table, {}), dict):
             _fail(source, f"[{table}]", "must be a table")
-    sections = (*component_names(read_toml(base, "scenario", CampaignError), str(base)), *SECTIONS)
+    try:
+        base_data = read_toml(base, "scenario")
+    except ScenarioError as error:
+        raise CampaignError(f"{source}: base: {error}") from None
+    sections = (*component_names(base_data, str(base)), *SECTIONS)
     fixed = _flatten_keys(data.get("set", {}), sections)
     for key, value in fixed.items():
         _check_key(source, "[set]", key, sections)

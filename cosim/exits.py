@@ -70,7 +70,13 @@ def blame_override(error: BaseException, source: str, overrides: list[str]) -> B
     """A scenario error about a value that a --set gave names that --set (the file did not say it)."""
     prefix = f"{source}: ["
     text = str(error)
-    if not isinstance(error, ScenarioError) or not text.startswith(prefix):
+    if not isinstance(error, ScenarioError):
+        return error
+    for override in reversed(overrides):   # a section of the --set's own that the scenario does not have
+        section = override.split("=", 1)[0].split(".", 1)[0].strip()
+        if text.startswith(f"{source}: {section}: "):
+            return type(error)(f"--set {override!r} (on {source}): {text[len(source) + 2:]}")
+    if not text.startswith(prefix):
         return error
     section, _, rest = text[len(prefix):].partition("] ")
     named = _named(section, rest)

@@ -212,7 +212,7 @@ def _metrics(source: str, table: dict[str, Any]) -> MetricsConfig:
 def _model_description(path: str, mtime_ns: int) -> Any:
     """fmpy's ModelDescription of one FMU (unit and display-unit definitions, descriptions), once per process."""
     del mtime_ns  # part of the cache key only
-    return read_model_description(path)
+    return read_model_description(path, validate=False)   # cosim.interface and the system checks judge it
 
 
 def _models(system: System) -> dict[str, Any]:

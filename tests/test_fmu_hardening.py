@@ -229,7 +229,7 @@ class CountingAllocator:
 @pytest.mark.parametrize("model", MODELS)
 def test_free_instance_frees_the_states_the_importer_kept(fmus, model):
     fmu, counter = fmus[model], CountingAllocator()
-    slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=str(fmu.unzipdir), modelIdentifier=fmu.name,
+    slave = FMU2Slave(guid=fmu.guid, unzipDirectory=str(fmu.unzipdir), modelIdentifier=fmu.name,
                       instanceName="counted")
     callbacks, _ = capturing_callbacks()
     callbacks.allocateMemory, callbacks.freeMemory = counter.allocate, counter.free
@@ -355,3 +355,29 @@ def test_late_inputs_that_overflow_e2_0_are_refused_and_leave_it_open(controller
     assert _deserialize(inst, _image(inst)) == OK    # its own state stays a valid one
     inst.set({"x[1]": 6.0, "xdot[1]": 0.1})
     np.testing.assert_array_equal(inst.get(vector("v")), inst.get(vector("v0")))   # e2(0) from these
+
+
+# ------------------------------------------------------------------ the plant's checks that the CLI fuzzer reached
+
+def test_a_coarse_h_int_is_accepted_when_the_rotor_lag_is_not_integrated(plant, new):
+    """tau_m >= h_int/2 guards the RK4 of the motor lag, which only the rotor mode integrates."""
+    inst = _started_at(plant, new, 0.0, {"h_int": 0.05})
+    assert _step(inst, 0.0, 0.1) == OK
+
+
+def test_the_rotor_mode_still_refuses_a_lag_too_short_for_h_int(plant, new):
+    inst = new(plant, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    inst.set({"actuator": 1, "h_int": 0.05, "tau_m": 0.01})
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
+    assert "tau_m = 0.01 s is not allowed with h_int = 0.05 s" in inst.last()
+
+
+def test_a_unitless_parameter_sentence_has_single_spaces(plant, new):
+    inst = new(plant, init=False)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.slave.enterInitializationMode()
+    inst.set({"b[1]": -1.0})
+    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
+    assert any(m == "Parameter b[1] = -1 is not physical: it must be > 0." for _, _, m in inst.log), inst.log

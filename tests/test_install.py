@@ -75,7 +75,7 @@ def test_pip_install_gives_a_cosim_command_that_runs_from_another_directory(inst
     elsewhere = root / "elsewhere"
     elsewhere.mkdir()
     out = subprocess.run([str(python.parent / "cosim"), "run", str(source / "scenarios" / "paper.toml"), "--out",
-                          "out", "--set", "simulation.stop_time=1", "--no-plots", "--quiet"],
+                          "out", "--set", "simulation.stop_time=1", "--set", "metrics.after=0.5", "--no-plots", "--quiet"],
                          cwd=elsewhere, capture_output=True, text=True, env=clean_env())
     assert out.returncode == 0, out.stdout + out.stderr
     assert "status: OK" in out.stdout and (elsewhere / "out" / "metrics.json").is_file()

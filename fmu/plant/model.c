@@ -190,7 +190,7 @@ static int stateCount(const ModelVariables *p) { return lagOn(p) ? N_STATES : N_
 
 static int positive(const Logger *log, const char *name, double value, const char *unit) {
     if (value > 0) return 1;
-    logError(log, "Parameter %s = %g %s is not physical: it must be > 0.", name, value, unit);
+    logError(log, "Parameter %s = %g%s%s is not physical: it must be > 0.", name, value, *unit ? " " : "", unit);
     return 0;
 }
 
@@ -214,7 +214,8 @@ static int checkBeyondPaper(const ModelVariables *p, const Logger *log) {
     ok &= positive(log, "c_yaw", p->c_yaw, "m");
     ok &= nonNegative(log, "tau_m", p->tau_m, "s");
     // RK4 on the lag dF/dt = (Fsat - F)/tau_m is stable for h_int/tau_m < 2.78: keep a margin.
-    if (p->tau_m > 0 && p->tau_m < 0.5 * p->h_int) {
+    // Only the rotor mode integrates the lag: without it tau_m is unused and h_int is free.
+    if (rotorMode(p) && p->tau_m > 0 && p->tau_m < 0.5 * p->h_int) {
         logError(log, "Parameter tau_m = %g s is not allowed with h_int = %g s: it must be 0 or >= h_int/2 = %g s "
                  "(the RK4 integration of the motor lag would diverge).", p->tau_m, p->h_int, 0.5 * p->h_int);
         ok = 0;
