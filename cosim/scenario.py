@@ -211,7 +211,7 @@ def _model_description(path: str, mtime_ns: int) -> Any:
     """fmpy's ModelDescription of one FMU (unit and display-unit definitions, descriptions), once per process."""
     del mtime_ns  # part of the cache key only
     from fmpy import read_model_description   # here: the CLI's --help loads no fmpy
-    return read_model_description(path)
+    return read_model_description(path, validate=False)   # cosim.interface and the system checks judge it
 
 
 def _models(system: System) -> dict[str, Any]:
