@@ -166,6 +166,7 @@ def check_variables(iface: Interface) -> None:
         shapes.setdefault(v.base, []).append(v)
     for base, members in shapes.items():
         iface.arrays[base] = check_array(path, base, members)
+        check_array_references(path, base, members)
 
 
 def check_array(path: Path, base: str, members: list[Variable]) -> tuple[str, tuple[int, ...]]:
@@ -185,6 +186,17 @@ def check_array(path: Path, base: str, members: list[Variable]) -> tuple[str, tu
     if len(present) != expected or any(min(ix) < 1 for ix in present):
         fail(path, f"array {base}: elements must run from 1 to {dims} without gaps")
     return types.pop(), dims
+
+
+def check_array_references(path: Path, base: str, members: list[Variable]) -> None:
+    """FMI 3.0 gives an array one value reference, its first element's: the elements must follow it
+    in row-major order, one value reference apart, so that the C layer reaches element k at vr + k."""
+    ordered = sorted(members, key=lambda v: v.indices)
+    first = ordered[0].vr
+    for k, v in enumerate(ordered):
+        if v.vr != first + k:
+            fail(path, f"array {base}: {v.name} has valueReference {v.vr}, expected {first + k} "
+                       f"(elements in row-major order, consecutive, for FMI 3.0's one reference per array)")
 
 
 def start_value(v: Variable) -> float:
@@ -296,13 +308,20 @@ FIND_SWITCH = """const VariableInfo *findVariable(fmi2ValueReference vr) {{
 }}"""
 
 
+def fmi3_count(iface: Interface, v: Variable) -> int:
+    """Values at v's value reference in FMI 3.0: an array's first element holds the whole array."""
+    if not v.indices:
+        return 1
+    return math.prod(iface.arrays[v.base][1]) if all(i == 1 for i in v.indices) else 0
+
+
 def generate_source(iface: Interface) -> str:
     enum = {"Real": "TYPE_REAL", "Integer": "TYPE_INTEGER", "Boolean": "TYPE_BOOLEAN"}
     rows, cases, starts = [], [], []
     for k, v in enumerate(sorted(iface.variables, key=lambda w: w.vr)):
         rows.append(f'    {{"{v.name}", {v.vr}u, {enum[v.type]}, CAUSALITY_{v.causality.upper()}, '
                     f'VARIABILITY_{v.variability.upper()}, offsetof(ModelVariables, {c_member(v)}), '
-                    f'{c_bound(v.min)}, {c_bound(v.max)}, "{v.unit}"}},')
+                    f'{c_bound(v.min)}, {c_bound(v.max)}, "{v.unit}", {fmi3_count(iface, v)}u}},')
         cases.append(f"    case {v.vr}u: return &VARIABLES[{k}];")
         if v.start is not None:
             starts.append(f"    v->{c_member(v)} = {c_literal(v)};")
@@ -443,12 +462,15 @@ def fmi_headers() -> Path:
     return Path(fmpy.__file__).parent / "c-code"
 
 
-def stage_sources(iface: Interface, stage: Path) -> list[str]:
-    """Copy every source the FMU carries into one flat folder; return its C files."""
+def stage_sources(iface: Interface, stage: Path, fmi3: bool = False) -> list[str]:
+    """Copy every source the FMU carries into one flat folder; return its C files. fmu/common/fmi3_cosim.c
+    (the FMI 3.0 face) goes only into the FMI 3.0 build."""
     stage.mkdir(parents=True)
     layout = hashlib.sha256(iface.text.encode())
     for folder in (ROOT / "fmu" / "common", ROOT / "fmu" / MODELS[iface.model]):
         for source in sorted(folder.glob("*.[ch]")):
+            if source.name == FMI3_SOURCE and not fmi3:
+                continue
             if (stage / source.name).exists():
                 fail(source, f"two source files are named {source.name}; the FMU's sources/ is flat")
             shutil.copy(source, stage / source.name)
@@ -460,21 +482,21 @@ def stage_sources(iface: Interface, stage: Path) -> list[str]:
     return sorted(p.name for p in stage.glob("*.c"))
 
 
-def compile_binary(stage: Path, c_files: list[str], target: Path, sanitize: bool) -> None:
+def compile_binary(stage: Path, c_files: list[str], target: Path, sanitize: bool, defines: tuple[str, ...] | list[str] = ()) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
-    flags = CFLAGS + (SANITIZE_FLAGS if sanitize else [])
+    flags = CFLAGS + (SANITIZE_FLAGS if sanitize else []) + [f"-D{d}" for d in defines]
     command = ["cc", *flags, "-I", str(stage), "-o", str(target), *[str(stage / f) for f in c_files], "-lm"]
     result = subprocess.run(command, capture_output=True, text=True)
     if result.returncode != 0:
         raise BuildError(f"compiling {target.name} failed:\n{result.stderr}")
 
 
-def check_exports(binary: Path) -> None:
+def check_exports(binary: Path, prefix: str = "fmi2") -> None:
     out = subprocess.run(["nm", "-D", "--defined-only", str(binary)], capture_output=True, text=True, check=True).stdout
     symbols = [line.split()[-1] for line in out.splitlines() if line.split() and line.split()[1] in "TtDdBbRr"]
-    foreign = [s for s in symbols if not s.startswith("fmi2") and not s.startswith("_")]
+    foreign = [s for s in symbols if not s.startswith(prefix) and not s.startswith("_")]
     if foreign:
-        raise BuildError(f"{binary.name} exports symbols other than fmi2 functions: {foreign}")
+        raise BuildError(f"{binary.name} exports symbols other than {prefix} functions: {foreign}")
 
 
 def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
@@ -491,14 +513,191 @@ def build_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
     (work / iface.model / "modelDescription.xml").write_text(final_model_description(iface, c_files))
     (work / iface.model / "documentation").mkdir()
     (work / iface.model / "documentation" / "index.html").write_text(documentation(iface))
-    out_dir.mkdir(parents=True, exist_ok=True)
-    fmu = out_dir / f"{iface.model}.fmu"
+    return pack(work / iface.model, out_dir / f"{iface.model}.fmu")
+
+
+def pack(folder: Path, fmu: Path) -> Path:
+    """The .fmu archive of an FMU's staged folder."""
+    fmu.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as archive:
-        for path in sorted((work / iface.model).rglob("*")):
+        for path in sorted(folder.rglob("*")):
             if path.is_file():
-                archive.write(path, path.relative_to(work / iface.model).as_posix())
+                archive.write(path, path.relative_to(folder).as_posix())
     return fmu
 
+
+
+# ------------------------------------------------------------------ FMI 3.0 (build/fmus/fmi3/)
+# The same interface, sources and core as the FMI 2.0 build: the modelDescription is
+# written from modelDescription/<Model>.xml, the binary adds fmu/common/fmi3_cosim.c and
+# is compiled with FMI3_BINARY, which keeps the FMI 2.0 core's functions internal.
+
+FMI3_TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+FMI3_PLATFORMS = {"linux": "x86_64-linux", "windows": "x86_64-windows"}
+FMI3_HEADERS = ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h")
+FMI3_SOURCE = "fmi3_cosim.c"
+
+
+def fmi3_groups(iface: Interface) -> list[list[Variable]]:
+    """The FMI 3.0 variables in document order: a scalar alone, an array's elements in row-major order."""
+    groups: dict[str, list[Variable]] = {}
+    for v in iface.variables:
+        groups.setdefault(v.base, []).append(v)
+    return [sorted(members, key=lambda w: w.indices) for members in groups.values()]
+
+
+def fmi3_common(iface: Interface, members: list[Variable], key: str) -> str:
+    """One attribute of an array, which FMI 3.0 gives once: all its elements must agree."""
+    values = {getattr(v, key) for v in members}
+    if len(values) != 1:
+        fail(iface.path, f"array {members[0].base}: its elements differ in {key} ({sorted(map(str, values))}); "
+                         f"FMI 3.0 gives an array one {key}")
+    return str(values.pop())
+
+
+def fmi3_description(members: list[Variable]) -> str:
+    texts = [v.description for v in members]
+    if len(set(texts)) == 1:
+        return texts[0]
+    return "; ".join(f"{v.name}: {v.description}" for v in members)
+
+
+def fmi3_units(members: list[Variable]) -> dict[str, str]:
+    """unit and displayUnit when every element has the same; an array of mixed units (x = [z m, phi rad, ...])
+    has none in FMI 3.0, and its description names each element's unit."""
+    attrs = {}
+    for key, attr in (("unit", "unit"), ("display_unit", "displayUnit")):
+        values = {getattr(v, key) for v in members}
+        if len(values) == 1 and (value := values.pop()):
+            attrs[attr] = value
+    return attrs
+
+
+def fmi3_bound(members: list[Variable], key: str) -> str | None:
+    """The array's min or max: the loosest of its elements' (the C layer checks each element's own)."""
+    values = [getattr(v, key) for v in members]
+    value = min(values) if key == "min" else max(values)
+    if math.isinf(value):
+        return None
+    return str(int(value)) if members[0].type == "Integer" else repr(value)
+
+
+def fmi3_variable(iface: Interface, members: list[Variable]) -> ET.Element:
+    first = members[0]
+    element = ET.Element(FMI3_TYPES[first.type], {"name": first.base, "valueReference": str(first.vr)})
+    source = next(iface.root.iterfind(f"ModelVariables/ScalarVariable[@name='{first.name}']"))
+    for attr in ("causality", "variability", "initial"):
+        values = {iface.root.find(f"ModelVariables/ScalarVariable[@name='{v.name}']").get(attr) for v in members}
+        if len(values) != 1:
+            fail(iface.path, f"array {first.base}: its elements differ in {attr}; FMI 3.0 gives an array one {attr}")
+        if source.get(attr) is not None:
+            element.set(attr, source.get(attr))
+    element.set("description", fmi3_description(members))
+    if first.type == "Real":
+        for attr, value in fmi3_units(members).items():
+            element.set(attr, value)
+    if first.type != "Boolean":
+        for key in ("min", "max"):
+            if (bound := fmi3_bound(members, key)) is not None:
+                element.set(key, bound)
+    if first.start is not None:
+        element.set("start", " ".join(v.start for v in members))
+    for size in iface.arrays[first.base][1]:
+        ET.SubElement(element, "Dimension", {"start": str(size)})
+    return element
+
+
+def fmi3_head(iface: Interface, index: int) -> int:
+    """The FMI 3.0 value reference of the variable at FMI 2.0 index `index` (its array's first element's)."""
+    v = iface.variables[index - 1]
+    return min(w.vr for w in iface.variables if w.base == v.base)
+
+
+def fmi3_model_structure(iface: Interface) -> ET.Element:
+    structure = ET.Element("ModelStructure")
+    outputs: dict[int, set[int]] = {}
+    for u in iface.root.iterfind("ModelStructure/Outputs/Unknown"):
+        deps = outputs.setdefault(fmi3_head(iface, int(u.get("index"))), set())
+        deps.update(fmi3_head(iface, int(d)) for d in (u.get("dependencies") or "").split())
+    for vr, deps in outputs.items():
+        ET.SubElement(structure, "Output", {"valueReference": str(vr), "dependencies": " ".join(map(str, sorted(deps)))})
+    initial = dict.fromkeys(fmi3_head(iface, int(u.get("index")))
+                            for u in iface.root.iterfind("ModelStructure/InitialUnknowns/Unknown"))
+    for vr in initial:
+        ET.SubElement(structure, "InitialUnknown", {"valueReference": str(vr)})
+    return structure
+
+
+def fmi3_model_description(iface: Interface) -> str:
+    """modelDescription.xml of the FMI 3.0 build, written from modelDescription/<Model>.xml."""
+    root = iface.root
+    md = ET.Element("fmiModelDescription", {"fmiVersion": "3.0", "modelName": root.get("modelName"),
+                                            "instantiationToken": iface.guid})
+    for attr in ("description", "author", "version", "license", "generationTool", "variableNamingConvention"):
+        if root.get(attr) is not None:
+            md.set(attr, root.get(attr))
+    ET.SubElement(md, "CoSimulation", {
+        "modelIdentifier": iface.model, "needsExecutionTool": "false", "canBeInstantiatedOnlyOncePerProcess": "false",
+        "canGetAndSetFMUState": "true", "canSerializeFMUState": "true", "providesDirectionalDerivatives": "false",
+        "providesAdjointDerivatives": "false", "canHandleVariableCommunicationStepSize": "true",
+        "maxOutputDerivativeOrder": "0", "hasEventMode": "false", "canReturnEarlyAfterIntermediateUpdate": "false"})
+    for section in ("UnitDefinitions", "LogCategories", "DefaultExperiment"):
+        if (element := root.find(section)) is not None:
+            md.append(element)
+    variables = ET.SubElement(md, "ModelVariables")
+    # FMI 3.0 names the independent variable; it takes the first value reference after the model's.
+    ET.SubElement(variables, "Float64", {"name": "time", "valueReference": str(max(v.vr for v in iface.variables) + 1),
+                                         "causality": "independent", "variability": "continuous",
+                                         "description": "Simulation time (s)", "unit": "s"})
+    for members in fmi3_groups(iface):
+        variables.append(fmi3_variable(iface, members))
+    md.append(fmi3_model_structure(iface))
+    ET.indent(md)
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n'
+            f"<!-- Generated by build.py from modelDescription/{iface.path.name}; do not edit. -->\n"
+            + ET.tostring(md, encoding="unicode") + "\n")
+
+
+def fmi3_build_description(iface: Interface, c_files: list[str]) -> str:
+    """sources/buildDescription.xml: how an importer compiles the FMI 3.0 binary from the sources."""
+    files = "".join(f'\n        <SourceFile name="{name}"/>' for name in c_files)
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<fmiBuildDescription fmiVersion="3.0">
+  <BuildConfiguration modelIdentifier="{iface.model}">
+    <SourceFileSet language="C11">{files}
+        <PreprocessorDefinition name="FMI3_BINARY" description="the FMI 3.0 face over the FMI 2.0 core"/>
+    </SourceFileSet>
+  </BuildConfiguration>
+</fmiBuildDescription>
+"""
+
+
+def stage_fmi3_sources(iface: Interface, stage: Path) -> list[str]:
+    c_files = stage_sources(iface, stage, fmi3=True)
+    for header in FMI3_HEADERS:
+        shutil.copy(fmi_headers() / header, stage / header)
+    (stage / "buildDescription.xml").write_text(fmi3_build_description(iface, c_files))
+    return c_files
+
+
+def build_fmi3_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path:
+    """build/fmus/fmi3/<Model>.fmu: x86_64-linux and x86_64-windows binaries, sources, documentation."""
+    iface = read_interface(xml)
+    folder = work / "fmi3" / iface.model
+    if folder.exists():
+        shutil.rmtree(folder)
+    c_files = stage_fmi3_sources(iface, folder / "sources")
+    binary = folder / "binaries" / FMI3_PLATFORMS["linux"] / f"{iface.model}.so"
+    compile_binary(folder / "sources", c_files, binary, sanitize, defines=["FMI3_BINARY"])
+    check_exports(binary, prefix="fmi3")
+    if not sanitize:
+        build_win64_binary(folder / "sources", c_files, folder / "binaries" / FMI3_PLATFORMS["windows"] /
+                           f"{iface.model}.dll", defines=["FMI3_BINARY"], prefix="fmi3")
+    (folder / "modelDescription.xml").write_text(fmi3_model_description(iface))
+    (folder / "documentation").mkdir()
+    (folder / "documentation" / "index.html").write_text(
+        documentation(iface).replace("<p>FMI 2.0 Co-Simulation, GUID", "<p>FMI 3.0 Co-Simulation, instantiationToken", 1))
+    return pack(folder, out_dir / f"{iface.model}.fmu")
 
 # ------------------------------------------------------------------ win64, cross-compiled with mingw-w64
 
@@ -524,17 +723,19 @@ def cross_compiler(command: str, package: str) -> str:
     return path
 
 
-def build_win64_binary(stage: Path, c_files: list[str], target: Path) -> Path:
+def build_win64_binary(stage: Path, c_files: list[str], target: Path, defines: tuple[str, ...] | list[str] = (),
+                       prefix: str = "fmi2") -> Path:
     """binaries/win64/<Model>.dll from the same sources, then check what it imports and exports."""
     target.parent.mkdir(parents=True, exist_ok=True)
     prelude = stage.parent.parent / "mingw_prelude.h"   # outside the FMU's folder: not packed
     prelude.write_text(MINGW_PRELUDE)
-    command = [cross_compiler(MINGW_CC, "gcc-mingw-w64-x86-64"), *MINGW_CFLAGS, "-include", str(prelude), "-I", str(stage),
+    command = [cross_compiler(MINGW_CC, "gcc-mingw-w64-x86-64"), *MINGW_CFLAGS, *[f"-D{d}" for d in defines],
+               "-include", str(prelude), "-I", str(stage),
                "-o", str(target), *[str(stage / f) for f in c_files]]
     result = subprocess.run(command, capture_output=True, text=True)
     if result.returncode != 0:
         raise BuildError(f"cross-compiling {target.name} for win64 failed:\n{result.stderr}")
-    check_pe_binary(target)
+    check_pe_binary(target, prefix)
     return target
 
 
@@ -557,10 +758,10 @@ def check_pe_imports(binary: Path) -> list[str]:
     return exports
 
 
-def check_pe_binary(binary: Path) -> None:
+def check_pe_binary(binary: Path, prefix: str = "fmi2") -> None:
     exports = check_pe_imports(binary)
-    if not exports or any(not name.startswith("fmi2") for name in exports):
-        raise BuildError(f"{binary.name} must export the fmi2 functions and nothing else, exports {exports}")
+    if not exports or any(not name.startswith(prefix) for name in exports):
+        raise BuildError(f"{binary.name} must export the {prefix} functions and nothing else, exports {exports}")
 
 
 def build_native_loop(target: Path) -> Path:
@@ -605,6 +806,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         for model in MODELS:
             fmu = build_fmu(ROOT / "modelDescription" / f"{model}.xml", out, work, sanitize)
+            print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
+            fmu = build_fmi3_fmu(ROOT / "modelDescription" / f"{model}.xml", out / "fmi3", work, sanitize)
             print(f"built {fmu.relative_to(ROOT) if fmu.is_relative_to(ROOT) else fmu}")
         if args.fuzz:
             print(f"built {build_fuzzer(ROOT / 'build' / 'fuzz' / 'fmi_fuzz').relative_to(ROOT)}")

@@ -132,7 +132,8 @@ def test_readme_lists_each_fmus_platforms_versions_and_interfaces(fmu_paths: dic
     from fmpy import read_model_description
     folder = fmu_paths[MODELS[0]].parent
     table = readme_fmu_table()
-    assert set(table) == {f.stem for f in folder.glob("*.fmu")}
+    assert set(table) == {f.relative_to(folder).with_suffix("").as_posix()
+                          for f in [*folder.glob("*.fmu"), *folder.glob("fmi3/*.fmu")]}
     for model, (version, interface, platforms) in table.items():
         fmu = folder / f"{model}.fmu"
         md = read_model_description(str(fmu))

@@ -1,7 +1,9 @@
 // The FMI 2.0 Co-Simulation layer shared by every model of this project:
 // instance, call-order state machine, logging, get/set by value reference,
 // FMU state and its serialisation, and the fixed-step doStep loop. The model
-// behind it is reached only through model_api.h.
+// behind it is reached only through model_api.h. The FMI 3.0 binary wraps
+// these very functions (fmi3_cosim.c, fmi2_core.h): one behaviour, two faces.
+#include <ctype.h>
 #include <float.h>
 #include <math.h>
 #include <stdarg.h>
@@ -52,17 +54,63 @@ static const char *const CATEGORY_NAMES[] = { "logStatusError", "logStatusDiscar
 
 struct Logger {
     fmi2CallbackLogger callback;
+#ifdef FMI3_BINARY
+    fmi3LogMessageCallback callback3;   // the FMI 3.0 face's logger, instead of callback
+#endif
     fmi2ComponentEnvironment environment;
     const char *instanceName;
     unsigned categories;    // enabled LOG_* bits
 };
 
+#ifdef FMI3_BINARY
+// The FMI 3.0 name of an FMI 2.0 entry point or type word in a message: the
+// importer called fmi3GetFloat64, so the sentence names fmi3GetFloat64.
+static const char *const FMI3_NAMES[][2] = {
+    {"fmi2GetReal", "fmi3GetFloat64"}, {"fmi2SetReal", "fmi3SetFloat64"},
+    {"fmi2GetInteger", "fmi3GetInt32"}, {"fmi2SetInteger", "fmi3SetInt32"},
+    {"fmi2Instantiate", "fmi3InstantiateCoSimulation"}, {"fmi2SetupExperiment", "fmi3EnterInitializationMode"},
+    {"fmi2GetFMUstate", "fmi3GetFMUState"}, {"fmi2SetFMUstate", "fmi3SetFMUState"},
+    {"fmi2FreeFMUstate", "fmi3FreeFMUState"}, {"fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"},
+    {"fmi2SerializeFMUstate", "fmi3SerializeFMUState"}, {"fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"},
+    {"fmi2GetRealStatus", "fmi3DoStep"}, {"fmi2GetBooleanStatus", "fmi3DoStep"},
+    {"fmi2GetDirectionalDerivative", "fmi3GetDirectionalDerivative"}, {"fmi2Error", "fmi3Error"},
+};
+
+static void renameForFmi3(const char *in, char *out, size_t size) {
+    size_t n = 0;
+    while (*in && n + 1 < size) {
+        size_t k, len = 0;
+        const char *name = NULL;
+        if (strncmp(in, "fmi2", 4) == 0) {
+            while (isalnum((unsigned char)in[len])) len++;
+            for (k = 0; k < sizeof FMI3_NAMES / sizeof FMI3_NAMES[0]; k++) {
+                if (strlen(FMI3_NAMES[k][0]) == len && strncmp(in, FMI3_NAMES[k][0], len) == 0) name = FMI3_NAMES[k][1];
+            }
+        }
+        if (len == 0) { out[n++] = *in++; continue; }
+        if (!name) { out[n++] = 'f'; out[n++] = 'm'; out[n++] = 'i'; out[n++] = '3'; in += 4; continue; }
+        while (*name && n + 1 < size) out[n++] = *name++;
+        in += len;
+    }
+    out[n] = '\0';
+}
+#endif
+
 static void vlogMessage(const Logger *log, unsigned category, fmi2Status status, const char *fmt, va_list args) {
     char buffer[1024];
     int c;
-    if (!log || !log->callback || !(log->categories & category)) return;
+    if (!log || !(log->categories & category)) return;
     for (c = 0; c < N_CATEGORIES && (1u << c) != category; c++) {}
     vsnprintf(buffer, sizeof buffer, fmt, args);
+#ifdef FMI3_BINARY
+    if (log->callback3) {
+        char renamed[1024];
+        renameForFmi3(buffer, renamed, sizeof renamed);
+        log->callback3(log->environment, (fmi3Status)status, CATEGORY_NAMES[c], renamed);
+        return;
+    }
+#endif
+    if (!log->callback) return;
     // The importer's logger formats its message: pass ours as an argument, never as the format.
     log->callback(log->environment, log->instanceName, status, CATEGORY_NAMES[c], "%s", buffer);
 }
@@ -228,7 +276,7 @@ static void listResults(Instance *inst) {
 
 const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
 
-const char *fmi2GetVersion(void) { return fmi2Version; }
+const char *fmi2GetVersion(void) { return "2.0"; }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories, const fmi2String categories[]) {
     size_t i;
@@ -259,23 +307,10 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
     return fmi2OK;
 }
 
-fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
-                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
-                              fmi2Boolean visible, fmi2Boolean loggingOn) {
-    Logger log;
+// Checks the arguments both faces share and makes the instance; log says where sentences go.
+static Instance *instantiate(Logger log, fmi2String instanceName, fmi2String fmuGUID,
+                             const fmi2CallbackFunctions *functions) {
     Instance *inst;
-    (void)fmuResourceLocation;
-    (void)visible;
-    if (!functions || !functions->allocateMemory || !functions->freeMemory) {
-        if (functions && functions->logger) {
-            functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
-                              "fmi2Instantiate: The callbacks allocateMemory and freeMemory must not be NULL.");
-        }
-        return NULL;
-    }
-    log.callback = functions->logger;
-    log.environment = functions->componentEnvironment;
-    log.instanceName = instanceName ? instanceName : "(NULL)";
     // loggingOn or not, the statuses an importer must see; the per-call trace
     // (logCalls) only when asked for by fmi2SetDebugLogging: importers that
     // always pass loggingOn = fmi2True would otherwise format millions of lines.
@@ -287,10 +322,6 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (strlen(instanceName) >= sizeof inst->name) {
         logError(&log, "fmi2Instantiate: Argument instanceName is longer than %u characters.",
                  (unsigned)(sizeof inst->name - 1));
-        return NULL;
-    }
-    if (fmuType != fmi2CoSimulation) {
-        logError(&log, "fmi2Instantiate: %s supports Co-Simulation only, not fmuType = %d.", MODEL_IDENTIFIER, (int)fmuType);
         return NULL;
     }
     if (!fmuGUID || strcmp(fmuGUID, MODEL_GUID) != 0) {
@@ -310,10 +341,66 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     inst->log.instanceName = inst->name;
     resetInstance(inst);
     listResults(inst);
-    LOG_CALL(inst, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
-               instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
     return inst;
 }
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn) {
+    Logger log;
+    Instance *inst;
+    (void)fmuResourceLocation;
+    (void)visible;
+    if (!functions || !functions->allocateMemory || !functions->freeMemory) {
+        if (functions && functions->logger) {
+            functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
+                              "fmi2Instantiate: The callbacks allocateMemory and freeMemory must not be NULL.");
+        }
+        return NULL;
+    }
+    memset(&log, 0, sizeof log);
+    log.callback = functions->logger;
+    log.environment = functions->componentEnvironment;
+    log.instanceName = instanceName ? instanceName : "(NULL)";
+    log.categories = LOG_ERROR;
+    if (fmuType != fmi2CoSimulation) {
+        logError(&log, "fmi2Instantiate: %s supports Co-Simulation only, not fmuType = %d.", MODEL_IDENTIFIER, (int)fmuType);
+        return NULL;
+    }
+    inst = instantiate(log, instanceName, fmuGUID, functions);
+    if (inst) LOG_CALL(inst, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
+                       instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
+    return inst;
+}
+
+#ifdef FMI3_BINARY
+// FMI 3.0 has no memory callbacks: the instance and its FMU states come from the C library.
+static void *allocate3(size_t n, size_t size) { return calloc(n, size); }
+static void free3(void *p) { free(p); }
+
+fmi2Component coreInstantiate3(fmi3String instanceName, fmi3String instantiationToken,
+                               fmi3InstanceEnvironment environment, fmi3LogMessageCallback logger) {
+    fmi2CallbackFunctions functions;
+    Logger log;
+    memset(&functions, 0, sizeof functions);
+    functions.allocateMemory = allocate3;
+    functions.freeMemory = free3;
+    memset(&log, 0, sizeof log);
+    log.callback3 = logger;
+    log.environment = environment;
+    log.instanceName = instanceName ? instanceName : "(NULL)";
+    return instantiate(log, instanceName, instantiationToken, &functions);
+}
+
+double coreLastSuccessfulTime(fmi2Component c) { return ((const Instance *)c)->s.lastSuccessfulTime; }
+
+void coreLogError(fmi2Component c, const char *fmt, ...) {
+    va_list args;
+    va_start(args, fmt);
+    vlogMessage(&((const Instance *)c)->log, LOG_ERROR, fmi2Error, fmt, args);
+    va_end(args);
+}
+#endif
 
 void fmi2FreeInstance(fmi2Component c) {
     Instance *inst = (Instance *)c;
@@ -388,7 +475,11 @@ fmi2Status fmi2Reset(fmi2Component c) {
 // ---------------------------------------------------------------- get / set
 
 static const char *typeName(VariableType type) {
+#ifdef FMI3_BINARY
+    return type == TYPE_REAL ? "Float64" : type == TYPE_INTEGER ? "Int32" : "Boolean";
+#else
     return type == TYPE_REAL ? "Real" : type == TYPE_INTEGER ? "Integer" : "Boolean";
+#endif
 }
 
 static const VariableInfo *lookup(Instance *inst, const char *function, fmi2ValueReference vr, VariableType type) {

@@ -7,7 +7,9 @@
 
 #include <stddef.h>
 
-#include "fmi2Functions.h"
+// The FMI 3.0 binary keeps the FMI 2.0 entry points as its hidden core
+// (fmi2_core.h); the FMI 2.0 binary exports them.
+#include "fmi2_core.h"
 
 #define PI 3.14159265358979323846
 // The shortest period or internal step a model accepts (s): with it the shared
@@ -29,6 +31,8 @@ typedef struct {
     double min;             // -INFINITY / INFINITY when the XML gives none
     double max;
     const char *unit;       // "" when the XML gives none
+    unsigned count;         // FMI 3.0: values at this value reference (an array's first element holds
+                            // them all, its other elements have 0: FMI 3.0 names the array once)
 } VariableInfo;
 
 #include "model_vars.h"   // generated: ModelVariables, findVariable, setStartValues

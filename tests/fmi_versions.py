@@ -1,0 +1,135 @@
+"""One FMU instance behind the same small interface in FMI 2.0 and FMI 3.0, through
+fmpy's FMU2Slave and FMU3Slave: values by their FMI 2.0 names (b[1]) or by array
+(b, four values), and a loop that makes the cosim master's calls (master.py,
+_Loop.run) so that a run through either version can be compared bit for bit."""
+from __future__ import annotations
+
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+ROOT = Path(__file__).resolve().parent.parent
+FMI3_DIR = ROOT / "build" / "fmus" / "fmi3"
+
+
+@dataclass
+class Versioned:
+    """A started instance of one FMU, FMI 2.0 or 3.0, with values set and got as flat lists."""
+    version: str
+    slave: Any
+    vrs: dict[str, tuple[int, int, str]]   # base name -> (first value reference, count, type)
+    messages: list[str] = field(default_factory=list)   # what an FMI 3.0 instance logged
+
+    def set(self, name: str, values: list[Any]) -> None:
+        for vr, value, type_ in self._refs(name, values):
+            if type_ in ("Real", "Float64"):
+                self.slave.setReal(vr, value) if self.version == "2.0" else self.slave.setFloat64(vr, value)
+            elif type_ in ("Integer", "Int32"):
+                self.slave.setInteger(vr, value) if self.version == "2.0" else self.slave.setInt32(vr, value)
+            else:
+                self.slave.setBoolean(vr, value)
+
+    def _refs(self, name: str, values: list[Any]) -> list[tuple[list[int], list[Any], str]]:
+        vr, count, type_ = self.vrs[name]
+        if self.version == "2.0":
+            return [([vr + k for k in range(count)], list(values), type_)]
+        return [([vr], list(values), type_)]
+
+    def get(self, names: list[str]) -> list[float]:
+        vrs = [vr for name in names for vr in self._expand(name)]
+        if self.version == "2.0":
+            return list(self.slave.getReal(vrs))
+        return list(self.slave.getFloat64([self.vrs[n][0] for n in names], nValues=len(vrs)))
+
+    def _expand(self, name: str) -> list[int]:
+        vr, count, _ = self.vrs[name]
+        return [vr + k for k in range(count)]
+
+    def step(self, t: float, h: float) -> None:
+        if self.version == "2.0":
+            self.slave.doStep(t, h)
+        else:
+            event, terminate, early, last = self.slave.doStep(t, h)
+            assert not terminate and not event and not early and last == t + h
+
+
+def references(md) -> dict[str, tuple[int, int, str]]:
+    """base name -> (first value reference, number of values, type), for FMI 2.0 element names too."""
+    out: dict[str, tuple[int, int, str]] = {}
+    for v in md.modelVariables:
+        if v.causality == "independent":
+            continue
+        base = v.name.split("[")[0]
+        count = int(np.prod([int(d.start) for d in v.dimensions])) if getattr(v, "dimensions", None) else 1
+        if base in out and md.fmiVersion.startswith("2"):
+            first, n, t = out[base]
+            out[base] = (min(first, v.valueReference), n + 1, t)
+        else:
+            out[base] = (v.valueReference, count, v.type)
+    return out
+
+
+def open_instance(fmu: Path, unzip: Path, name: str) -> Versioned:
+    md = read_model_description(str(fmu))
+    folder = unzip / f"{md.fmiVersion}-{fmu.stem}-{name}"
+    with zipfile.ZipFile(fmu) as archive:
+        archive.extractall(folder)
+    if md.fmiVersion == "2.0":
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=str(folder), modelIdentifier=fmu.stem, instanceName=name)
+        slave.instantiate()
+        return Versioned(md.fmiVersion, slave, references(md))
+    messages: list[str] = []
+    slave = FMU3Slave(guid=md.guid, unzipDirectory=str(folder), modelIdentifier=fmu.stem, instanceName=name)
+    slave.instantiate(logMessage=lambda env, status, category, message: messages.append(message.decode()))
+    return Versioned(md.fmiVersion, slave, references(md), messages)
+
+
+def enter_initialization(inst: Versioned, start: float, stop: float) -> None:
+    if inst.version == "2.0":
+        inst.slave.setupExperiment(startTime=start, stopTime=stop)
+    inst.slave.enterInitializationMode(startTime=start, stopTime=stop) if inst.version != "2.0" \
+        else inst.slave.enterInitializationMode()
+
+
+def flat(value: Any) -> list[Any]:
+    if isinstance(value, list):
+        return [x for row in value for x in (row if isinstance(row, list) else [row])]
+    return [value]
+
+
+def closed_loop(plant: Versioned, controller: Versioned, sections: Mapping[str, Mapping[str, Any]],
+                stop: float, h: float, jacobi: bool) -> np.ndarray:
+    """The cosim master's calls (master.py: prepare, then _Loop.run): rows t, x, xdot, u."""
+    for inst, section in ((plant, "plant"), (controller, "controller")):
+        enter_initialization(inst, 0.0, stop)
+        for key, value in sections.get(section, {}).items():
+            inst.set(key, flat(value))
+    controller.set("x", plant.get(["x"]))
+    controller.set("xdot", plant.get(["xdot"]))
+    for inst in (plant, controller):
+        inst.slave.exitInitializationMode()
+    n = int(round(stop / h))
+    rows = np.empty((n + 1, 13))
+    for k in range(n + 1):
+        t = k * h
+        y = plant.get(["x", "xdot"])
+        if jacobi:   # u(t_k) from the inputs of the previous exchange, then exchange
+            u = controller.get(["u"])
+            plant.set("u", u)
+        controller.set("x", y[:4])
+        controller.set("xdot", y[4:])
+        if not jacobi:   # x(t_k) -> controller -> u(t_k) -> plant
+            u = controller.get(["u"])
+            plant.set("u", u)
+        rows[k] = [t, *y, *u]
+        if k == n:
+            break
+        plant.step(t, h)
+        controller.step(t, h)
+    return rows
