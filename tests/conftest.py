@@ -77,3 +77,25 @@ def new() -> Iterator[NewInstance]:
     yield make
     for inst in made:
         inst.free()
+
+
+@pytest.fixture(params=["2.0", "3.0"])
+def fmi_version(request: pytest.FixtureRequest) -> str:
+    """Both FMI versions of every model: the bad-input tests that take it run on each."""
+    return request.param
+
+
+@pytest.fixture
+def face(fmu_paths: dict[str, Path], fmi_version: str, tmp_path: Path) -> Iterator[Callable[[str], "Face"]]:
+    """face(model) -> a new instance of model through the FMI version under test (fmi_versions.Face), freed after."""
+    from fmi_versions import open_face
+    made = []
+
+    def make(model: str) -> "Face":
+        path = fmu_paths[model] if fmi_version == "2.0" else fmu_paths[model].parent / "fmi3" / f"{model}.fmu"
+        made.append(open_face(path, tmp_path, f"{model}{len(made)}"))
+        return made[-1]
+
+    yield make
+    for f in made:
+        f.free()

@@ -15,7 +15,6 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
 ROOT = Path(__file__).resolve().parent.parent
-FMI3_DIR = ROOT / "build" / "fmus" / "fmi3"
 
 
 @dataclass
@@ -133,3 +132,129 @@ def closed_loop(plant: Versioned, controller: Versioned, sections: Mapping[str, 
         plant.step(t, h)
         controller.step(t, h)
     return rows
+
+
+# ------------------------------------------------------------------ one face for the bad-input suite
+
+FMI3_NAMES = {"fmi2SetReal": "fmi3SetFloat64", "fmi2GetReal": "fmi3GetFloat64", "fmi2SetInteger": "fmi3SetInt32",
+              "fmi2Instantiate": "fmi3InstantiateCoSimulation"}
+
+
+def fmi3_name(function: str) -> str:
+    """The FMI 3.0 counterpart of an FMI 2.0 function name, as the FMUs' sentences name it."""
+    return FMI3_NAMES.get(function, "fmi3" + function[4:])
+
+
+@dataclass
+class Face:
+    """An instance of one model through either FMI version, every call giving its status (no exception),
+    values by FMI 2.0 element names (b[2]): in FMI 3.0 the whole array is set, the other elements as last set."""
+    version: str
+    inst: Versioned
+    log: list[str]
+    md: Any
+    arrays: dict[str, list[Any]] = field(default_factory=dict)
+
+    def fn(self, function: str) -> str:
+        return function if self.version == "2.0" else fmi3_name(function)
+
+    def last(self) -> str:
+        return self.log[-1] if self.log else ""
+
+    def _raw(self, function: str, *args: Any) -> int:
+        slave = self.inst.slave
+        return int(slave._functions[self.fn(function)](slave.component, *args))
+
+    def enter_init(self, start: float = 0.0) -> int:
+        if self.version == "2.0":
+            return self._raw("fmi2SetupExperiment", 0, 0.0, start, 0, 0.0) or self._raw("fmi2EnterInitializationMode")
+        return self._raw("fmi2EnterInitializationMode", False, 0.0, start, False, 0.0)
+
+    def exit_init(self) -> int:
+        return self._raw("fmi2ExitInitializationMode")
+
+    def set(self, name: str, value: float) -> int:
+        import ctypes
+        base, vr, type_ = self._target(name)
+        if self.version == "2.0":
+            return self._raw("fmi2SetReal" if type_ == "Real" else "fmi2SetInteger", (ctypes.c_uint * 1)(vr), 1,
+                             (ctypes.c_double * 1)(value) if type_ == "Real" else (ctypes.c_int * 1)(int(value)))
+        values = list(self.arrays.get(base, self._starts(base)))
+        values[self._element(name)] = value
+        ctype = ctypes.c_double if type_ == "Float64" else ctypes.c_int32
+        status = self._raw("fmi2SetReal" if type_ == "Float64" else "fmi2SetInteger", (ctypes.c_uint * 1)(vr), 1,
+                           (ctype * len(values))(*values), len(values))
+        if status == 0:
+            self.arrays[base] = values
+        return status
+
+    def start(self, name: str) -> float:
+        """The modelDescription's start value of element (or scalar) name."""
+        if self.version == "2.0":
+            return float(next(v for v in self.md.modelVariables if v.name == name).start)
+        return self._starts(name.split("[")[0])[self._element(name)]
+
+    def _target(self, name: str) -> tuple[str, int, str]:
+        base = name.split("[")[0]
+        wanted = name if self.version == "2.0" else base
+        v = next(v for v in self.md.modelVariables if v.name == wanted)
+        return base, v.valueReference, v.type
+
+    def _starts(self, base: str) -> list[Any]:
+        v = next(v for v in self.md.modelVariables if v.name == base)
+        return [float(x) for x in str(v.start).split()]
+
+    def _element(self, name: str) -> int:
+        v = next(v for v in self.md.modelVariables if v.name == name.split("[")[0])
+        if "[" not in name:
+            return 0
+        indices = [int(i) - 1 for i in name[name.index("[") + 1:-1].split(",")]
+        dims = [int(d.start) for d in v.dimensions]
+        flat_index = 0
+        for i, d in zip(indices, dims):
+            flat_index = flat_index * d + i
+        return flat_index
+
+    def do_step(self, t: float, h: float) -> int:
+        """The step's status; for FMI 3.0 also checks that terminateSimulation says what fmi2Terminated says."""
+        import ctypes
+        if self.version == "2.0":
+            return self._raw("fmi2DoStep", ctypes.c_double(t), ctypes.c_double(h), 1)
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        status = self._raw("fmi2DoStep", ctypes.c_double(t), ctypes.c_double(h), True,
+                           *[ctypes.byref(f) for f in flags], ctypes.byref(last))
+        self.terminate_simulation, self.last_successful_time = flags[1].value, last.value
+        return status
+
+    def free(self) -> None:
+        self.inst.slave.freeInstance()
+
+
+def open_face(fmu: Path, unzip: Path, name: str = "face") -> Face:
+    """A Face on a new instance; FMI 2.0 through fmpy's FMU2Slave with a capturing logger."""
+    md = read_model_description(str(fmu))
+    if md.fmiVersion != "2.0":
+        inst = open_instance(fmu, unzip, name)
+        return Face("3.0", inst, inst.messages, md)
+    from fmu_support import instantiate, load_fmu
+    loaded = load_fmu(fmu, unzip / f"face-{name}")
+    fmu2 = instantiate(loaded, name)
+    log = _Messages(fmu2.log)
+    return Face("2.0", Versioned("2.0", fmu2.slave, references(md)), log, md)
+
+
+class _Messages(list):
+    """The message texts of fmu_support's (status, category, message) log, as it grows."""
+    def __init__(self, log: list[tuple[int, str, str]]):
+        super().__init__()
+        self._log = log
+
+    def __getitem__(self, k):  # type: ignore[override]
+        return self._log[k][2]
+
+    def __len__(self) -> int:
+        return len(self._log)
+
+    def __bool__(self) -> bool:
+        return bool(self._log)

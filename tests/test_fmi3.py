@@ -16,7 +16,7 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmi_versions import FMI3_DIR, ROOT, closed_loop, open_instance
+from fmi_versions import ROOT, closed_loop, open_instance
 from fmu_support import CONTROLLERS, PLANT
 
 MODELS = [PLANT, *CONTROLLERS]
@@ -24,7 +24,7 @@ MODELS = [PLANT, *CONTROLLERS]
 
 @pytest.fixture(scope="module")
 def fmi3(fmu_paths: dict[str, Path]) -> dict[str, Path]:
-    return {m: FMI3_DIR / f"{m}.fmu" for m in MODELS}
+    return {m: fmu_paths[m].parent / "fmi3" / f"{m}.fmu" for m in MODELS}
 
 
 @pytest.mark.parametrize("model", MODELS)

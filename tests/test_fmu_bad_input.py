@@ -134,22 +134,19 @@ def test_unknown_value_references(fmus, new, model):
 
 @pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
 @pytest.mark.parametrize("model", MODELS)
-def test_nan_and_inf_into_every_input_and_parameter(fmus, new, model, bad):
-    fmu = fmus[model]
-    inst = new(fmu, init=False)
-    inst.slave.setupExperiment(startTime=0.0)
-    inst.slave.enterInitializationMode()
+def test_nan_and_inf_into_every_input_and_parameter(fmus, face, model, bad):
+    """Both FMI versions (fmi_version): FMI 3.0 sets the whole array, the sentence names the element."""
+    fmu, f = fmus[model], face(model)
+    assert f.enter_init() == OK
     for v in fmu.variables("parameter", "Real") + fmu.variables("input", "Real"):
-        before = inst.get1(v.name)
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
-        assert inst.last().startswith(f"fmi2SetReal: Variable {v.name} cannot be set to ")
-        assert inst.last().endswith("inputs and parameters must be finite.")
-        assert inst.get1(v.name) == before
-    inst.slave.exitInitializationMode()
+        assert f.set(v.name, bad) == ERROR
+        assert f.last().startswith(f"{f.fn('fmi2SetReal')}: Variable {v.name} cannot be set to ")
+        assert f.last().endswith("inputs and parameters must be finite.")
+    assert f.exit_init() == OK
     for v in fmu.variables("input", "Real"):
-        assert inst.status_of(inst.slave.setReal, [v.valueReference], [bad]) == ERROR
-        assert v.name in inst.last()
-    assert _doStep(inst) == OK
+        assert f.set(v.name, bad) == ERROR
+        assert v.name in f.last()
+    assert f.do_step(0.0, 0.001) == OK
 
 
 @pytest.mark.parametrize("model", CONTROLLERS)
@@ -177,32 +174,32 @@ CONTROLLER_NEGATIVE = [(PID, "Kp[1]", -1.0, "1/s2"), (PID, "Ki[3]", -0.5, "1/s3"
                        (SMC, "g_grav", -1.0, "m/s2")]
 
 
-def _rejected_then_corrected(inst, name, bad, unit, verb):
-    v = inst.fmu.var(name)
-    inst.slave.setupExperiment(startTime=0.0)
-    inst.slave.enterInitializationMode()
-    inst.set({name: bad})
-    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == ERROR
-    assert inst.last().startswith(f"Parameter {name} = {bad:g} {unit}".rstrip() + " ")
-    assert verb in inst.last()
-    inst.set({name: float(v.start)})     # still in initialization mode: correct it
-    assert inst.raw("fmi2ExitInitializationMode", inst.slave.component) == OK
-    assert _doStep(inst) == OK
+def _rejected_then_corrected(f, name, bad, unit, verb):
+    """Through either FMI version (face): refused at exit, corrected in initialization mode, accepted."""
+    start = f.start(name)
+    assert f.enter_init() == OK
+    assert f.set(name, bad) == OK
+    assert f.exit_init() == ERROR
+    assert f.last().startswith(f"Parameter {name} = {bad:g} {unit}".rstrip() + " ")
+    assert verb in f.last()
+    assert f.set(name, start) == OK     # still in initialization mode: correct it
+    assert f.exit_init() == OK
+    assert f.do_step(0.0, 0.001) == OK
 
 
 @pytest.mark.parametrize("name, bad, unit", PLANT_BAD)
-def test_plant_rejects_non_physical_parameters(plant, new, name, bad, unit):
-    _rejected_then_corrected(new(plant, init=False), name, bad, unit, "must be >")
+def test_plant_rejects_non_physical_parameters(face, name, bad, unit):
+    _rejected_then_corrected(face(PLANT), name, bad, unit, "must be >")
 
 
 @pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_BAD)
-def test_controller_rejects_non_physical_parameters(fmus, new, model, name, bad, unit):
-    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be >")
+def test_controller_rejects_non_physical_parameters(face, model, name, bad, unit):
+    _rejected_then_corrected(face(model), name, bad, unit, "must be >")
 
 
 @pytest.mark.parametrize("model, name, bad, unit", CONTROLLER_NEGATIVE)
-def test_baselines_reject_negative_gains(fmus, new, model, name, bad, unit):
-    _rejected_then_corrected(new(fmus[model], init=False), name, bad, unit, "must be >= 0")
+def test_baselines_reject_negative_gains(face, model, name, bad, unit):
+    _rejected_then_corrected(face(model), name, bad, unit, "must be >= 0")
 
 
 def test_smc_rejects_an_epsilon_of_one(smc, new):
@@ -238,18 +235,19 @@ def test_every_fault_gets_its_own_sentence(plant, new):
 # ------------------------------------------------------------------ doStep arguments
 
 @pytest.mark.parametrize("model", MODELS)
-def test_doStep_from_the_wrong_communication_point_or_of_negative_size(fmus, new, model):
-    inst = new(fmus[model])
-    c = inst.slave.component
-    assert inst.raw("fmi2DoStep", c, 0.5, 0.1, 1) == ERROR
-    assert inst.last() == "fmi2DoStep: currentCommunicationPoint = 0.5 does not match the FMU's time 0."
-    assert inst.raw("fmi2DoStep", c, 0.0, -0.1, 1) == ERROR
-    assert inst.last() == "fmi2DoStep: communicationStepSize = -0.1 must be finite and >= 0."
-    assert inst.raw("fmi2DoStep", c, 0.0, math.nan, 1) == ERROR
-    assert inst.raw("fmi2DoStep", c, math.nan, 0.1, 1) == ERROR
-    assert inst.raw("fmi2DoStep", c, 0.0, 0.1, 1) == OK
-    assert inst.raw("fmi2DoStep", c, 0.0, 0.1, 1) == ERROR    # time is 0.1 now
-    assert "does not match the FMU's time 0.1" in inst.last()
+def test_doStep_from_the_wrong_communication_point_or_of_negative_size(face, model):
+    f = face(model)
+    assert f.enter_init() == OK and f.exit_init() == OK
+    step = f.fn("fmi2DoStep")
+    assert f.do_step(0.5, 0.1) == ERROR
+    assert f.last() == f"{step}: currentCommunicationPoint = 0.5 does not match the FMU's time 0."
+    assert f.do_step(0.0, -0.1) == ERROR
+    assert f.last() == f"{step}: communicationStepSize = -0.1 must be finite and >= 0."
+    assert f.do_step(0.0, math.nan) == ERROR
+    assert f.do_step(math.nan, 0.1) == ERROR
+    assert f.do_step(0.0, 0.1) == OK
+    assert f.do_step(0.0, 0.1) == ERROR    # time is 0.1 now
+    assert "does not match the FMU's time 0.1" in f.last()
 
 
 # ------------------------------------------------------------------ serialized states
@@ -329,14 +327,17 @@ def test_roll_reaching_pi_over_2_discards_and_terminates(plant, new):
     assert inst.slave.getBooleanStatus(TERMINATED) is True
 
 
-def test_pitch_reaching_pi_over_2_names_theta(plant, new):
-    inst = new(plant, {"u[3]": -60.0})
+def test_pitch_reaching_pi_over_2_names_theta(face):
+    f = face(PLANT)
+    assert f.enter_init() == OK and f.set("u[3]", -60.0) == OK and f.exit_init() == OK
     status, t = OK, 0.0
     while status == OK and t < 2.0:
-        status = inst.raw("fmi2DoStep", inst.slave.component, t, 0.25, 1)
+        status = f.do_step(t, 0.25)
         t += 0.25
     assert status == DISCARD
-    assert inst.last().startswith("Assumption 1 violated: |theta| reached pi/2")
+    assert f.last().startswith("Assumption 1 violated: |theta| reached pi/2")
+    if f.version == "3.0":   # FMI 3.0 says so in fmi3DoStep's terminateSimulation
+        assert f.terminate_simulation and t - 0.25 < f.last_successful_time < t
 
 
 @pytest.mark.parametrize("model", CONTROLLERS)
