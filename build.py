@@ -72,6 +72,7 @@ class Variable:
     max: float
     base: str = ""
     indices: tuple[int, ...] = ()
+    derivative: int | None = None     # the index of the state this variable is the derivative of (Model Exchange)
 
 
 @dataclass
@@ -126,7 +127,8 @@ def read_variable(path: Path, index: int, sv: ET.Element) -> Variable:
         index=index, name=name, vr=int(sv.get("valueReference", "-1")), type=t.tag,
         causality=sv.get("causality", "local"), variability=sv.get("variability", "continuous"),
         description=sv.get("description", ""), start=t.get("start"), unit=t.get("unit", ""),
-        display_unit=t.get("displayUnit", ""), min=bound("min", -math.inf), max=bound("max", math.inf))
+        display_unit=t.get("displayUnit", ""), min=bound("min", -math.inf), max=bound("max", math.inf),
+        derivative=int(t.get("derivative")) if t.get("derivative") is not None else None)
 
 
 def check_variables(iface: Interface) -> None:
@@ -233,15 +235,53 @@ def check_model_structure(iface: Interface) -> None:
         for d in (int(x) for x in deps.split()):
             if d not in by_index or by_index[d].causality != "input":
                 fail(path, f"ModelStructure/Outputs: {by_index[index].name} depends on index {d}, which is not an input")
+    check_derivatives(iface, unknowns("Derivatives"))
     # At initialisation the outputs also depend on the parameters (initial="exact"):
     # no dependencies attribute, which FMI reads as "depends on all knowns".
     initial = unknowns("InitialUnknowns")
-    if sorted(i for i, _ in initial) != outputs:
-        fail(path, "ModelStructure/InitialUnknowns must list exactly the outputs")
+    expected = sorted(set(outputs) | set(model_exchange_unknowns(iface)))
+    if sorted(i for i, _ in initial) != expected:
+        fail(path, "ModelStructure/InitialUnknowns must list exactly the outputs (and in Model Exchange the "
+                   "continuous states and their derivatives)")
     for index, deps in initial:
         if deps is not None:
             fail(path, f"ModelStructure/InitialUnknowns: {by_index[index].name} must not declare dependencies: at "
                        f"initialisation it depends on parameters too, which omitting the attribute says")
+
+
+def model_exchange_unknowns(iface: Interface) -> list[int]:
+    """Indices of the continuous states and their derivatives (empty without Model Exchange)."""
+    derivatives = [v for v in iface.variables if v.derivative is not None]
+    return sorted({v.index for v in derivatives} | {v.derivative for v in derivatives})
+
+
+def states_and_derivatives(iface: Interface) -> list[tuple[Variable, Variable]]:
+    """(state, derivative) in the order of ModelStructure/Derivatives: the continuous state vector."""
+    by_index = {v.index: v for v in iface.variables}
+    rows = [by_index[int(u.get("index"))] for u in iface.root.iterfind("ModelStructure/Derivatives/Unknown")]
+    return [(by_index[d.derivative], d) for d in rows]
+
+
+def check_derivatives(iface: Interface, listed: list[tuple[int, str | None]]) -> None:
+    """Model Exchange: ModelStructure/Derivatives lists exactly the variables with a derivative attribute,
+    each the derivative of a continuous Real; without a ModelExchange element there are none."""
+    path, by_index = iface.path, {v.index: v for v in iface.variables}
+    derivatives = sorted(v.index for v in iface.variables if v.derivative is not None)
+    has_me = iface.root.find("ModelExchange") is not None
+    if derivatives and not has_me:
+        fail(path, "variables have a derivative attribute, but there is no ModelExchange element")
+    if sorted(i for i, _ in listed) != derivatives:
+        fail(path, "ModelStructure/Derivatives must list exactly the variables with a derivative attribute")
+    for v in (by_index[i] for i in derivatives):
+        state = by_index.get(v.derivative)
+        if state is None or state.type != "Real" or state.variability != "continuous":
+            fail(path, f"variable {v.name}: derivative={v.derivative} is not a continuous Real variable")
+    me = iface.root.find("ModelExchange")
+    if me is not None and me.get("modelIdentifier") != iface.model:
+        fail(path, f"ModelExchange/@modelIdentifier must be {iface.model!r} (the file's name)")
+    indicators = int(iface.root.get("numberOfEventIndicators", "0"))
+    if indicators and not has_me:
+        fail(path, "numberOfEventIndicators > 0 needs a ModelExchange element")
 
 
 # ------------------------------------------------------------------ code generation
@@ -262,6 +302,22 @@ def c_member(v: Variable) -> str:
     return v.base + "".join(f"[{i - 1}]" for i in v.indices)
 
 
+def model_exchange_defines(iface: Interface) -> str:
+    """MODEL_EXCHANGE and the sizes of the state vector, for a model whose XML has a ModelExchange element;
+    nothing for the others, which need no Model Exchange hooks."""
+    if iface.root.find("ModelExchange") is None:
+        return "// Co-Simulation only: no Model Exchange hooks."
+    pairs = states_and_derivatives(iface)
+    offsets = ", ".join(f"offsetof(ModelVariables, {c_member(s)})" for s, _ in pairs)
+    deriv = ", ".join(f"offsetof(ModelVariables, {c_member(d)})" for _, d in pairs)
+    return f"""// Model Exchange: the continuous states and their derivatives, in ModelStructure/Derivatives order.
+#define MODEL_EXCHANGE 1
+#define N_CONTINUOUS_STATES {len(pairs)}
+#define N_EVENT_INDICATORS {int(iface.root.get("numberOfEventIndicators", "0"))}
+#define STATE_OFFSETS {{ {offsets} }}
+#define DERIVATIVE_OFFSETS {{ {deriv} }}"""
+
+
 def generate_header(iface: Interface, layout: str) -> str:
     fields = []
     for base, (vtype, dims) in iface.arrays.items():
@@ -273,6 +329,7 @@ def generate_header(iface: Interface, layout: str) -> str:
 #define MODEL_IDENTIFIER "{iface.model}"
 #define MODEL_GUID "{iface.guid}"
 #define N_VARIABLES {len(iface.variables)}
+{model_exchange_defines(iface)}
 // A hash of every source of this binary: a serialised FMU state is accepted
 // only by a binary built from the same sources (the same ModelData layout).
 #define MODEL_LAYOUT "{layout}"
@@ -354,11 +411,12 @@ void setStartValues(ModelVariables *v) {{
 def final_model_description(iface: Interface, c_files: list[str]) -> str:
     text = iface.text.replace(f'guid="{GUID_PLACEHOLDER}"', f'guid="{iface.guid}"', 1)
     files = "".join(f'\n      <File name="{name}"/>' for name in c_files)
-    text, n = re.subn(r"(<CoSimulation\b[^>]*?)\s*/>",
-                      lambda m: f"{m.group(1)}>\n    <SourceFiles>{files}\n    </SourceFiles>\n  </CoSimulation>",
-                      text, count=1)
-    if n != 1:
-        fail(iface.path, "CoSimulation must be an empty element; build.py adds its SourceFiles")
+    for element in ("ModelExchange", "CoSimulation"):
+        text, n = re.subn(rf"(<{element}\b[^>]*?)\s*/>",
+                          lambda m: f"{m.group(1)}>\n    <SourceFiles>{files}\n    </SourceFiles>\n  </{element}>",
+                          text, count=1)
+        if n != 1 and (element == "CoSimulation" or iface.root.find(element) is not None):
+            fail(iface.path, f"{element} must be an empty element; build.py adds its SourceFiles")
     return text
 
 
@@ -406,6 +464,17 @@ def model_notes(iface: Interface) -> str:
     return notes.read_text(encoding="utf-8") if notes.exists() else ""
 
 
+def interfaces_sentence(iface: Interface) -> str:
+    """What the documentation says of the FMI interfaces this model offers."""
+    if iface.root.find("ModelExchange") is not None:
+        return ("FMI 2.0 Model Exchange and Co-Simulation in one archive: in Model Exchange the importer's solver "
+                "integrates the continuous states, with time events at the disturbance's samples, the gusts' edges "
+                "and the rotor failure, and Assumption 1 as event indicators.")
+    return ("FMI 2.0 Co-Simulation only: a sampled controller (its law is updated once per communication step), "
+            "for which Model Exchange, where the importer's solver evaluates a model at times of its choosing, "
+            "does not apply.")
+
+
 def documentation(iface: Interface) -> str:
     scenario = paper_scenario_values(iface.model)
     sections = []
@@ -433,7 +502,7 @@ def documentation(iface: Interface) -> str:
 <style>body{{font-family:sans-serif;margin:2em}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}
 table{{border-collapse:collapse}}</style></head>
 <body><h1>{iface.model}</h1><p>{desc}</p>
-<p>FMI 2.0 Co-Simulation, GUID {iface.guid}. The paper is Ton and MacKunis, "Robust Attitude Tracking
+<p>{interfaces_sentence(iface)} GUID {iface.guid}. The paper is Ton and MacKunis, "Robust Attitude Tracking
 Control of a Quadrotor Helicopter in the Presence of Uncertainty", CDC 2012. A default marked "the paper's
 value" is its Section V value; a baseline controller's gains default to the rule its description names. The others are not: some the paper gives but the FMU leaves neutral
 (b = 1 and no disturbance, so that the FMU alone is the nominal model), which the project's
@@ -622,7 +691,8 @@ def fmi3_model_structure(iface: Interface) -> ET.Element:
     for vr, deps in outputs.items():
         ET.SubElement(structure, "Output", {"valueReference": str(vr), "dependencies": " ".join(map(str, sorted(deps)))})
     initial = dict.fromkeys(fmi3_head(iface, int(u.get("index")))
-                            for u in iface.root.iterfind("ModelStructure/InitialUnknowns/Unknown"))
+                            for u in iface.root.iterfind("ModelStructure/InitialUnknowns/Unknown")
+                            if iface.variables[int(u.get("index")) - 1].causality == "output")
     for vr in initial:
         ET.SubElement(structure, "InitialUnknown", {"valueReference": str(vr)})
     return structure
@@ -696,7 +766,8 @@ def build_fmi3_fmu(xml: Path, out_dir: Path, work: Path, sanitize: bool) -> Path
     (folder / "modelDescription.xml").write_text(fmi3_model_description(iface))
     (folder / "documentation").mkdir()
     (folder / "documentation" / "index.html").write_text(
-        documentation(iface).replace("<p>FMI 2.0 Co-Simulation, GUID", "<p>FMI 3.0 Co-Simulation, instantiationToken", 1))
+        documentation(iface).replace(interfaces_sentence(iface), "FMI 3.0 Co-Simulation.", 1)
+        .replace(" GUID {", " instantiationToken {", 1))
     return pack(folder, out_dir / f"{iface.model}.fmu")
 
 # ------------------------------------------------------------------ win64, cross-compiled with mingw-w64

@@ -13,7 +13,16 @@
   license="MIT"
   generationTool="build.py"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="2">
+  <ModelExchange
+    modelIdentifier="QuadrotorPlant"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="false"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="QuadrotorPlant"
     needsExecutionTool="false"
@@ -32,6 +41,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -385,22 +397,22 @@
     <!-- index 63 -->
     <ScalarVariable name="xddot[1]" valueReference="62" causality="local" variability="continuous" initial="calculated"
         description="Acceleration xddot1 = f + g u + d of the altitude z channel (m/s2), Eq. (1)">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="132"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="xddot[2]" valueReference="63" causality="local" variability="continuous" initial="calculated"
         description="Acceleration xddot2 = f + g u + d of the roll phi channel (rad/s2), Eq. (1)">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="133"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="xddot[3]" valueReference="64" causality="local" variability="continuous" initial="calculated"
         description="Acceleration xddot3 = f + g u + d of the pitch theta channel (rad/s2), Eq. (1)">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="134"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="xddot[4]" valueReference="65" causality="local" variability="continuous" initial="calculated"
         description="Acceleration xddot4 = f + g u + d of the yaw psi channel (rad/s2), Eq. (1)">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="135"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="d[1]" valueReference="66" causality="local" variability="continuous" initial="calculated"
@@ -730,22 +742,62 @@
     <!-- index 132 -->
     <ScalarVariable name="xdot_true[1]" valueReference="131" causality="local" variability="continuous" initial="calculated"
         description="True altitude z rate xdot1 (m/s); the output xdot[1] is it plus the sensor noise">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="128"/>
     </ScalarVariable>
     <!-- index 133 -->
     <ScalarVariable name="xdot_true[2]" valueReference="132" causality="local" variability="continuous" initial="calculated"
         description="True roll phi rate xdot2 (rad/s); the output xdot[2] is it plus the sensor noise">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="129"/>
     </ScalarVariable>
     <!-- index 134 -->
     <ScalarVariable name="xdot_true[3]" valueReference="133" causality="local" variability="continuous" initial="calculated"
         description="True pitch theta rate xdot3 (rad/s); the output xdot[3] is it plus the sensor noise">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="130"/>
     </ScalarVariable>
     <!-- index 135 -->
     <ScalarVariable name="xdot_true[4]" valueReference="134" causality="local" variability="continuous" initial="calculated"
         description="True yaw psi rate xdot4 (rad/s); the output xdot[4] is it plus the sensor noise">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="131"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="F_lag[1]" valueReference="135" causality="local" variability="continuous" initial="calculated"
+        description="Motor lag state of rotor 1: its saturated command lagged by tau_m, before the effectiveness (N) (a continuous state in Model Exchange; it follows the command when tau_m = 0)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="F_lag[2]" valueReference="136" causality="local" variability="continuous" initial="calculated"
+        description="Motor lag state of rotor 2: its saturated command lagged by tau_m, before the effectiveness (N) (a continuous state in Model Exchange; it follows the command when tau_m = 0)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="F_lag[3]" valueReference="137" causality="local" variability="continuous" initial="calculated"
+        description="Motor lag state of rotor 3: its saturated command lagged by tau_m, before the effectiveness (N) (a continuous state in Model Exchange; it follows the command when tau_m = 0)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="F_lag[4]" valueReference="138" causality="local" variability="continuous" initial="calculated"
+        description="Motor lag state of rotor 4: its saturated command lagged by tau_m, before the effectiveness (N) (a continuous state in Model Exchange; it follows the command when tau_m = 0)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="F_lag_der[1]" valueReference="139" causality="local" variability="continuous" initial="calculated"
+        description="Time derivative of F_lag[1], (Fsat - F_lag)/tau_m (N/s); 0 without the motor lag">
+      <Real unit="N/s" derivative="136"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="F_lag_der[2]" valueReference="140" causality="local" variability="continuous" initial="calculated"
+        description="Time derivative of F_lag[2], (Fsat - F_lag)/tau_m (N/s); 0 without the motor lag">
+      <Real unit="N/s" derivative="137"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="F_lag_der[3]" valueReference="141" causality="local" variability="continuous" initial="calculated"
+        description="Time derivative of F_lag[3], (Fsat - F_lag)/tau_m (N/s); 0 without the motor lag">
+      <Real unit="N/s" derivative="138"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="F_lag_der[4]" valueReference="142" causality="local" variability="continuous" initial="calculated"
+        description="Time derivative of F_lag[4], (Fsat - F_lag)/tau_m (N/s); 0 without the motor lag">
+      <Real unit="N/s" derivative="139"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -759,6 +811,20 @@
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="55"/>
       <Unknown index="56"/>
@@ -768,6 +834,26 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

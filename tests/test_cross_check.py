@@ -111,6 +111,7 @@ def test_fmpy_resimulates_the_reference(package: Path, model: str) -> None:
         result = simulate_fmu(str(folder / f"{model}.fmu"), start_time=opt["StartTime"], stop_time=opt["StopTime"],
                               output_interval=opt["StepSize"], output=list(ref.dtype.names[1:]),
                               fmi_type="ModelExchange" if kind == "me" else "CoSimulation",
+                              relative_tolerance=opt["RelTol"] if kind == "me" else None,
                               input=read_csv(str(inputs)) if inputs.is_file() else None)
         assert validate_result(result, ref, opt["StartTime"], opt["StopTime"]) is None
         if kind == "me":

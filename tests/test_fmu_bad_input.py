@@ -110,8 +110,12 @@ def test_instantiate_refuses_null_and_foreign_arguments(fmus, new, model):
     assert log[-1][2].startswith('fmi2Instantiate: Argument fmuGUID = "(NULL)" does not match')
     assert instantiate(b"x", 1, b"{not-it}", where, ctypes.byref(callbacks), 0, 0) is None
     assert '"{not-it}"' in log[-1][2]
-    assert instantiate(b"x", 0, guid, where, ctypes.byref(callbacks), 0, 0) is None
-    assert "supports Co-Simulation only" in log[-1][2]
+    if model == PLANT:   # Model Exchange and Co-Simulation
+        assert instantiate(b"x", 2, guid, where, ctypes.byref(callbacks), 0, 0) is None
+        assert "fmuType = 2 is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)." in log[-1][2]
+    else:
+        assert instantiate(b"x", 0, guid, where, ctypes.byref(callbacks), 0, 0) is None
+        assert "supports Co-Simulation only" in log[-1][2]
 
 
 # ------------------------------------------------------------------ value references and values

@@ -44,8 +44,9 @@ def test_dll_imports_only_windows_and_exports_the_fmi2_functions(dlls, model: st
     imports, exports = build.pe_tables(dll)
     assert {d.lower() for d in imports} <= build.WINDOWS_SYSTEM_DLLS, imports
     assert "kernel32.dll" in {d.lower() for d in imports}
-    # the same 34 entry points as the linux64 binary, and nothing else
-    assert set(exports) == linux_exports(so) and len(exports) == 34
+    # the same entry points as the linux64 binary, and nothing else: 34 for Co-Simulation, 10 more for
+    # Model Exchange (the plant)
+    assert set(exports) == linux_exports(so) and len(exports) == (44 if model == "QuadrotorPlant" else 34)
 
 
 def test_build_refuses_a_dll_that_needs_a_foreign_dll_or_exports_more(tmp_path: Path) -> None:

@@ -158,9 +158,28 @@ def write_csv(path: Path, names: list[str], table: np.ndarray) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def opt_text(exp: Experiment) -> str:
-    return (f"StartTime, {exp.start!r}\nStopTime, {exp.stop!r}\nStepSize, {exp.step!r}\nRelTol, 0.0001\n"
+# Model Exchange: the importer's solver integrates, so the reference is a Model Exchange run (CVODE with
+# the input table linear in time, at ME_REF_TOL) and the .opt asks for a tolerance that reproduces it
+# within the rules' band; the plant's trajectory (z falls 150 m as it tilts) is too sensitive for 1e-4.
+ME_REL_TOL, ME_REF_TOL = 1e-7, 1e-10
+
+
+def opt_text(exp: Experiment, kind: str = "cs") -> str:
+    tol = ME_REL_TOL if kind == "me" else 0.0001
+    return (f"StartTime, {exp.start!r}\nStopTime, {exp.stop!r}\nStepSize, {exp.step!r}\nRelTol, {tol!r}\n"
             f"OutputIntervalLength, {exp.interval!r}\n")
+
+
+def me_reference(fmu: Path, exp: Experiment, inputs: np.ndarray | None) -> np.ndarray:
+    """The Model Exchange reference: fmpy's CVODE at ME_REF_TOL, a row every interval."""
+    from fmpy import simulate_fmu
+    signal = None
+    if inputs is not None:
+        signal = np.array([tuple(r) for r in inputs], dtype=[(n, float) for n in ["time", *exp.inputs]])
+    result = simulate_fmu(str(fmu), fmi_type="ModelExchange", start_time=exp.start, stop_time=exp.stop,
+                          output_interval=exp.interval, input=signal, relative_tolerance=ME_REF_TOL,
+                          record_events=False, output=exp.outputs)
+    return np.column_stack([result[n] for n in ["time", *exp.outputs]])
 
 
 def compliance_script(model: str, platform: str, exp: Experiment, has_inputs: bool) -> tuple[str, str]:
@@ -216,9 +235,12 @@ def write_model(fmu: Path, out: Path) -> list[Path]:
     model = fmu.stem
     exp = experiment(md)
     inputs = input_table(model, md, exp)
-    ref = reference(fmu, md, exp, inputs)
+    refs = {"cs": reference(fmu, md, exp, inputs)}
     folders = []
     for version, kind, platform in variants(fmu, md):
+        if kind not in refs:
+            refs[kind] = me_reference(fmu, exp, inputs)
+        ref = refs[kind]
         folder = out / "fmus" / version / kind / platform / TOOL / tool_version() / model
         if folder.exists():
             shutil.rmtree(folder)
@@ -229,7 +251,7 @@ def write_model(fmu: Path, out: Path) -> list[Path]:
         write_csv(folder / f"{model}_ref.csv", exp.outputs, ref)
         if (folder / f"{model}_ref.csv").stat().st_size >= 1e6:
             raise CrossCheckError(f"{folder / f'{model}_ref.csv'}: 1 MB or more, which the rules do not allow")
-        (folder / f"{model}_ref.opt").write_text(opt_text(exp))
+        (folder / f"{model}_ref.opt").write_text(opt_text(exp, kind))
         name, text = compliance_script(model, platform, exp, inputs is not None)
         (folder / name).write_text(text)
         (folder / name).chmod(0o755)

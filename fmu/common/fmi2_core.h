@@ -44,6 +44,16 @@ fmi2GetRealStatusTYPE fmi2GetRealStatus;
 fmi2GetIntegerStatusTYPE fmi2GetIntegerStatus;
 fmi2GetBooleanStatusTYPE fmi2GetBooleanStatus;
 fmi2GetStringStatusTYPE fmi2GetStringStatus;
+fmi2EnterEventModeTYPE fmi2EnterEventMode;
+fmi2NewDiscreteStatesTYPE fmi2NewDiscreteStates;
+fmi2EnterContinuousTimeModeTYPE fmi2EnterContinuousTimeMode;
+fmi2CompletedIntegratorStepTYPE fmi2CompletedIntegratorStep;
+fmi2SetTimeTYPE fmi2SetTime;
+fmi2SetContinuousStatesTYPE fmi2SetContinuousStates;
+fmi2GetDerivativesTYPE fmi2GetDerivatives;
+fmi2GetEventIndicatorsTYPE fmi2GetEventIndicators;
+fmi2GetContinuousStatesTYPE fmi2GetContinuousStates;
+fmi2GetNominalsOfContinuousStatesTYPE fmi2GetNominalsOfContinuousStates;
 
 // The standard header declares its preemption callbacks as (), which -Wstrict-prototypes refuses.
 #if defined(__GNUC__)

@@ -21,12 +21,15 @@ typedef enum {
     InitializationMode = 1 << 2,
     StepComplete       = 1 << 3,
     StepFailed         = 1 << 4,   // after a doStep returned fmi2Discard
-    Terminated         = 1 << 5
+    Terminated         = 1 << 5,
+    EventMode          = 1 << 6,   // Model Exchange
+    ContinuousTimeMode = 1 << 7    // Model Exchange
 } ModelState_;
 
-#define ANY_STATE      (Instantiated | InitializationMode | StepComplete | StepFailed | Terminated)
-#define MASK_GET       (InitializationMode | StepComplete | StepFailed | Terminated)
-#define MASK_SET       (Instantiated | InitializationMode | StepComplete)
+#define RUNNING        (StepComplete | EventMode | ContinuousTimeMode)   // initialised, not terminated
+#define ANY_STATE      (Instantiated | InitializationMode | StepComplete | StepFailed | Terminated | EventMode | ContinuousTimeMode)
+#define MASK_GET       (InitializationMode | StepComplete | StepFailed | Terminated | EventMode | ContinuousTimeMode)
+#define MASK_SET       (Instantiated | InitializationMode | RUNNING)
 #define MASK_STATUS    (StepComplete | StepFailed | Terminated)
 
 static const char *stateName(int state) {
@@ -36,6 +39,8 @@ static const char *stateName(int state) {
     case StepComplete:       return "StepComplete";
     case StepFailed:         return "StepFailed";
     case Terminated:         return "Terminated";
+    case EventMode:          return "EventMode";
+    case ContinuousTimeMode: return "ContinuousTimeMode";
     default:                 return "StartAndEnd";
     }
 }
@@ -174,6 +179,7 @@ typedef struct {
     // Rows (variableAt) of the Real outputs and locals: each evaluation must leave them finite.
     size_t results[N_VARIABLES];
     size_t nResults;
+    int modelExchange;          // instantiated as fmi2ModelExchange
 } Instance;
 
 // The serialised FMU state: this header, then the Snapshot's bytes.
@@ -309,7 +315,7 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
 
 // Checks the arguments both faces share and makes the instance; log says where sentences go.
 static Instance *instantiate(Logger log, fmi2String instanceName, fmi2String fmuGUID,
-                             const fmi2CallbackFunctions *functions) {
+                             const fmi2CallbackFunctions *functions, int modelExchange) {
     Instance *inst;
     // loggingOn or not, the statuses an importer must see; the per-call trace
     // (logCalls) only when asked for by fmi2SetDebugLogging: importers that
@@ -339,6 +345,7 @@ static Instance *instantiate(Logger log, fmi2String instanceName, fmi2String fmu
     inst->callbacks = *functions;
     inst->log = log;
     inst->log.instanceName = inst->name;
+    inst->modelExchange = modelExchange;
     resetInstance(inst);
     listResults(inst);
     return inst;
@@ -363,11 +370,19 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     log.environment = functions->componentEnvironment;
     log.instanceName = instanceName ? instanceName : "(NULL)";
     log.categories = LOG_ERROR;
+#ifdef MODEL_EXCHANGE
+    if (fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange) {
+        logError(&log, "fmi2Instantiate: fmuType = %d is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1).",
+                 (int)fmuType);
+        return NULL;
+    }
+#else
     if (fmuType != fmi2CoSimulation) {
         logError(&log, "fmi2Instantiate: %s supports Co-Simulation only, not fmuType = %d.", MODEL_IDENTIFIER, (int)fmuType);
         return NULL;
     }
-    inst = instantiate(log, instanceName, fmuGUID, functions);
+#endif
+    inst = instantiate(log, instanceName, fmuGUID, functions, fmuType == fmi2ModelExchange);
     if (inst) LOG_CALL(inst, "fmi2Instantiate(instanceName=\"%s\", fmuType=%d, fmuGUID=\"%s\", loggingOn=%d)",
                        instanceName, (int)fmuType, fmuGUID, (int)loggingOn);
     return inst;
@@ -389,7 +404,7 @@ fmi2Component coreInstantiate3(fmi3String instanceName, fmi3String instantiation
     log.callback3 = logger;
     log.environment = environment;
     log.instanceName = instanceName ? instanceName : "(NULL)";
-    return instantiate(log, instanceName, instantiationToken, &functions);
+    return instantiate(log, instanceName, instantiationToken, &functions, 0);
 }
 
 double coreLastSuccessfulTime(fmi2Component c) { return ((const Instance *)c)->s.lastSuccessfulTime; }
@@ -452,14 +467,14 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
                  "parameters (see above).");
         return fmi2Error;
     }
-    inst->s.machineState = StepComplete;
+    inst->s.machineState = inst->modelExchange ? EventMode : StepComplete;
     inst->s.lastSuccessfulTime = inst->s.data.time;
     invalidateValues(inst);
     return fmi2OK;
 }
 
 fmi2Status fmi2Terminate(fmi2Component c) {
-    ENTER("fmi2Terminate", StepComplete | StepFailed);
+    ENTER("fmi2Terminate", RUNNING | StepFailed);
     LOG_CALL(inst, "fmi2Terminate()");
     inst->s.machineState = Terminated;
     return fmi2OK;
@@ -508,7 +523,7 @@ static int writable(Instance *inst, const char *function, const VariableInfo *in
         return 0;
     }
     if (info->causality == CAUSALITY_PARAMETER && info->variability == VARIABILITY_FIXED &&
-        inst->s.machineState == StepComplete) {
+        (inst->s.machineState & RUNNING)) {
         logError(&inst->log, "%s: Variable %s is a fixed parameter and can only be set after instantiation "
                  "or in initialization mode.", function, info->name);
         return 0;
@@ -844,8 +859,18 @@ static int validImage(Instance *inst, const fmi2Byte serializedState[], size_t s
 static int validFlags(Instance *inst, const Snapshot *s) {
     const char *fn = "fmi2DeSerializeFMUstate";
     switch (s->machineState) {
-    case Instantiated: case InitializationMode: case StepComplete: case StepFailed: case Terminated:
+    case Instantiated: case InitializationMode: case Terminated:
         break;
+    case StepComplete: case StepFailed:
+        if (!inst->modelExchange) break;
+        logError(&inst->log, "%s: The serialized state is a Co-Simulation state (%s); this is a Model Exchange instance.",
+                 fn, stateName(s->machineState));
+        return 0;
+    case EventMode: case ContinuousTimeMode:
+        if (inst->modelExchange) break;
+        logError(&inst->log, "%s: The serialized state is a Model Exchange state (%s); this is a Co-Simulation instance.",
+                 fn, stateName(s->machineState));
+        return 0;
     default:
         logError(&inst->log, "%s: The serialized state is corrupt: unknown machine state %d.", fn, s->machineState);
         return 0;
@@ -899,7 +924,7 @@ static int validVariables(Instance *inst, const Snapshot *s) {
 // Parameters and internal state as a running instance of this model can have them.
 static int validSnapshot(Instance *inst, Snapshot *s) {
     if (!validFlags(inst, s) || !validVariables(inst, s)) return 0;
-    if (s->machineState & (StepComplete | StepFailed | Terminated)) {
+    if (s->machineState & (RUNNING | StepFailed | Terminated)) {
         if (modelCheckParameters(&s->data, &inst->log) != fmi2OK || modelCheckState(&s->data, &inst->log) != fmi2OK) {
             logError(&inst->log, "fmi2DeSerializeFMUstate: The serialized state is corrupt (see above).");
             return 0;
@@ -1138,3 +1163,166 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2Stri
     logDiscard(&inst->log, "fmi2GetStringStatus: Status kind %d is not a String status of %s.", (int)s, MODEL_IDENTIFIER);
     return fmi2Discard;
 }
+
+#ifdef MODEL_EXCHANGE
+// ---------------------------------------------------------------- model exchange
+// The importer's solver integrates the states; the model gives derivatives,
+// event indicators (modelEventIndicators) and time events (modelNextEventTime).
+
+static const size_t STATE_AT[N_CONTINUOUS_STATES] = STATE_OFFSETS;
+static const size_t DERIVATIVE_AT[N_CONTINUOUS_STATES] = DERIVATIVE_OFFSETS;
+#define MASK_ME_GET (InitializationMode | EventMode | ContinuousTimeMode | Terminated)
+
+static double *realIn(ModelVariables *var, size_t offset) { return (double *)((char *)var + offset); }
+
+// The name of continuous state i (its variable's).
+static const char *stateNameAt(size_t i) {
+    size_t k;
+    for (k = 0; k < N_VARIABLES; k++) {
+        if (variableAt(k)->type == TYPE_REAL && variableAt(k)->offset == STATE_AT[i]) return variableAt(k)->name;
+    }
+    return "?";
+}
+
+static int rightCount(Instance *inst, const char *function, const char *argument, size_t n, size_t expected) {
+    if (n == expected) return 1;
+    logError(&inst->log, "%s: %s = %lu, but %s has %lu.", function, argument, (unsigned long)n, MODEL_IDENTIFIER,
+             (unsigned long)expected);
+    return 0;
+}
+
+fmi2Status fmi2EnterEventMode(fmi2Component c) {
+    ENTER("fmi2EnterEventMode", EventMode | ContinuousTimeMode);
+    LOG_CALL(inst, "fmi2EnterEventMode()");
+    inst->s.machineState = EventMode;
+    inst->s.lastSuccessfulTime = inst->s.data.time;
+    return fmi2OK;
+}
+
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *eventInfo) {
+    double next;
+    ENTER("fmi2NewDiscreteStates", EventMode);
+    LOG_CALL(inst, "fmi2NewDiscreteStates()");
+    if (isNull(inst, "fmi2NewDiscreteStates", eventInfo, "eventInfo")) return fmi2Error;
+    invalidateValues(inst);   // the held noise, gusts and failure take their new values from here on
+    next = modelNextEventTime(&inst->s.data);
+    eventInfo->newDiscreteStatesNeeded = fmi2False;
+    eventInfo->terminateSimulation = modelMustTerminate(&inst->s.data, &inst->log) ? fmi2True : fmi2False;
+    eventInfo->nominalsOfContinuousStatesChanged = fmi2False;
+    eventInfo->valuesOfContinuousStatesChanged = fmi2False;
+    eventInfo->nextEventTimeDefined = isfinite(next) ? fmi2True : fmi2False;
+    eventInfo->nextEventTime = isfinite(next) ? next : 0.0;
+    if (eventInfo->terminateSimulation) inst->s.terminated = 1;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
+    ENTER("fmi2EnterContinuousTimeMode", EventMode);
+    LOG_CALL(inst, "fmi2EnterContinuousTimeMode()");
+    inst->s.machineState = ContinuousTimeMode;
+    return fmi2OK;
+}
+
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi2Boolean *enterEventMode, fmi2Boolean *terminateSimulation) {
+    ENTER("fmi2CompletedIntegratorStep", ContinuousTimeMode);
+    LOG_CALL(inst, "fmi2CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint=%d)", (int)noSetFMUStatePriorToCurrentPoint);
+    if (isNull(inst, "fmi2CompletedIntegratorStep", enterEventMode, "enterEventMode") ||
+        isNull(inst, "fmi2CompletedIntegratorStep", terminateSimulation, "terminateSimulation")) return fmi2Error;
+    *enterEventMode = fmi2False;     // every event is a time event or an indicator's zero crossing
+    *terminateSimulation = fmi2False;
+    inst->s.lastSuccessfulTime = inst->s.data.time;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
+    ModelData *md;
+    ENTER("fmi2SetTime", EventMode | ContinuousTimeMode);
+    LOG_CALL(inst, "fmi2SetTime(time=%.17g)", time);
+    md = &inst->s.data;
+    if (!isfinite(time)) {
+        logError(&inst->log, "fmi2SetTime: time = %g must be finite.", time);
+        return fmi2Error;
+    }
+    // A solver may go back within a step it rejects, never before the last completed step or event.
+    if (time < inst->s.lastSuccessfulTime - pointTolerance(md, inst->s.lastSuccessfulTime)) {
+        logError(&inst->log, "fmi2SetTime: time = %.17g s is before %.17g s, the last completed integrator step or "
+                 "event: time must not go backwards.", time, inst->s.lastSuccessfulTime);
+        return fmi2Error;
+    }
+    md->time = time;
+    invalidateValues(inst);
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
+    size_t i;
+    ENTER("fmi2SetContinuousStates", EventMode | ContinuousTimeMode);
+    LOG_CALL(inst, "fmi2SetContinuousStates(nx=%lu)", (unsigned long)nx);
+    if (!rightCount(inst, "fmi2SetContinuousStates", "nx", nx, N_CONTINUOUS_STATES) ||
+        isNull(inst, "fmi2SetContinuousStates", x, "x")) return fmi2Error;
+    for (i = 0; i < nx; i++) {   // all checked before any is written
+        if (!isfinite(x[i])) {
+            logError(&inst->log, "fmi2SetContinuousStates: x[%lu] = %g (the state %s) must be finite.", (unsigned long)i,
+                     x[i], stateNameAt(i));
+            return fmi2Error;
+        }
+    }
+    for (i = 0; i < nx; i++) *realIn(&inst->s.data.var, STATE_AT[i]) = x[i];
+    modelSetContinuousStates(&inst->s.data);
+    invalidateValues(inst);
+    return fmi2OK;
+}
+
+// The variables at offsets, after the values are brought up to date.
+static fmi2Status readReals(Instance *inst, const char *function, const size_t *offsets, double out[], size_t n) {
+    size_t i;
+    fmi2Status status = updateValues(inst);
+    if (status > fmi2Warning) return status;
+    for (i = 0; i < n; i++) {
+        out[i] = *realIn(&inst->s.data.var, offsets[i]);
+        if (!isfinite(out[i])) {
+            logError(&inst->log, "%s: Element %lu = %g is not finite: %s's equations overflow with these states and inputs.",
+                     function, (unsigned long)i, out[i], MODEL_IDENTIFIER);
+            return fmi2Error;
+        }
+    }
+    return status;
+}
+
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx) {
+    ENTER("fmi2GetDerivatives", MASK_ME_GET);
+    LOG_CALL(inst, "fmi2GetDerivatives(nx=%lu)", (unsigned long)nx);
+    if (!rightCount(inst, "fmi2GetDerivatives", "nx", nx, N_CONTINUOUS_STATES) ||
+        isNull(inst, "fmi2GetDerivatives", derivatives, "derivatives")) return fmi2Error;
+    return readReals(inst, "fmi2GetDerivatives", DERIVATIVE_AT, derivatives, nx);
+}
+
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
+    ENTER("fmi2GetContinuousStates", MASK_ME_GET);
+    LOG_CALL(inst, "fmi2GetContinuousStates(nx=%lu)", (unsigned long)nx);
+    if (!rightCount(inst, "fmi2GetContinuousStates", "nx", nx, N_CONTINUOUS_STATES) ||
+        isNull(inst, "fmi2GetContinuousStates", x, "x")) return fmi2Error;
+    return readReals(inst, "fmi2GetContinuousStates", STATE_AT, x, nx);
+}
+
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[], size_t ni) {
+    ENTER("fmi2GetEventIndicators", MASK_ME_GET);
+    LOG_CALL(inst, "fmi2GetEventIndicators(ni=%lu)", (unsigned long)ni);
+    if (!rightCount(inst, "fmi2GetEventIndicators", "ni", ni, N_EVENT_INDICATORS) ||
+        isNull(inst, "fmi2GetEventIndicators", eventIndicators, "eventIndicators")) return fmi2Error;
+    if (inst->s.machineState == InitializationMode) modelInitialize(&inst->s.data);
+    modelEventIndicators(&inst->s.data, eventIndicators);
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx) {
+    size_t i;
+    ENTER("fmi2GetNominalsOfContinuousStates", MASK_ME_GET | Instantiated);
+    LOG_CALL(inst, "fmi2GetNominalsOfContinuousStates(nx=%lu)", (unsigned long)nx);
+    if (!rightCount(inst, "fmi2GetNominalsOfContinuousStates", "nx", nx, N_CONTINUOUS_STATES) ||
+        isNull(inst, "fmi2GetNominalsOfContinuousStates", x_nominal, "x_nominal")) return fmi2Error;
+    for (i = 0; i < nx; i++) x_nominal[i] = 1.0;
+    return fmi2OK;
+}
+#endif

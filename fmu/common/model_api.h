@@ -95,4 +95,21 @@ double modelNextEventTime(const ModelData *md);
 // over (t0, t1]: the shared loop counts them against its cap before it starts.
 double modelEventCount(const ModelData *md, double t0, double t1);
 
+#ifdef MODEL_EXCHANGE
+// ---- Model Exchange hooks, only for a model whose modelDescription has a
+// ModelExchange element (build.py then defines MODEL_EXCHANGE, the number of
+// states and event indicators, and where the states and derivatives are in
+// ModelVariables). The shared layer reads states and derivatives from the
+// variables that modelCalculateValues fills; times events are modelNextEventTime.
+
+// The importer has written new continuous states into md->var: take them into the internal state.
+void modelSetContinuousStates(ModelData *md);
+
+// The event indicators at md->time from the internal state (a sign change is an event).
+void modelEventIndicators(const ModelData *md, double z[N_EVENT_INDICATORS]);
+
+// At an event: 1, with a sentence, if the model must stop there (it left its domain).
+int modelMustTerminate(const ModelData *md, const Logger *log);
+#endif
+
 #endif

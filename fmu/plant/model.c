@@ -188,6 +188,16 @@ static void derivatives(const void *context, double t, const double *X, double *
 
 static int stateCount(const ModelVariables *p) { return lagOn(p) ? N_STATES : N_MOTION; }
 
+// The motor lag states and their derivatives as variables (Model Exchange's states 9-12):
+// without the lag they stay where modelInitialize put them, derivative 0.
+static void lagState(const StepContext *ctx, const double X[N_STATES], double F[N_ROTORS], double dF[N_ROTORS]) {
+    int i;
+    for (i = 0; i < N_ROTORS; i++) {
+        F[i] = X[N_MOTION + i];
+        dF[i] = lagOn(ctx->p) ? (ctx->Fsat[i] - X[N_MOTION + i]) / ctx->p->tau_m : 0.0;
+    }
+}
+
 static int positive(const Logger *log, const char *name, double value, const char *unit) {
     if (value > 0) return 1;
     logError(log, "Parameter %s = %g %s is not physical: it must be > 0.", name, value, unit);
@@ -322,6 +332,7 @@ fmi2Status modelCalculateValues(ModelData *md, const Logger *log) {
         delivered(&ctx, md->state.X, p->F_rotor);
     }
     measure(p, md->state.X, md->time);
+    lagState(&ctx, md->state.X, p->F_lag, p->F_lag_der);
     return fmi2OK;
 }
 
@@ -409,3 +420,35 @@ double modelNextEventTime(const ModelData *md) {
     if (rotorMode(p) && p->fail_rotor > 0) next = earlier(p, t, p->t_fail, next);
     return nextGustEvent(p, t, next);
 }
+
+#ifdef MODEL_EXCHANGE
+// ---------------------------------------------------------------- Model Exchange
+
+void modelSetContinuousStates(ModelData *md) {
+    const ModelVariables *p = &md->var;
+    int i;
+    for (i = 0; i < N_DOF; i++) {
+        md->state.X[i] = p->x_true[i];
+        md->state.X[N_DOF + i] = p->xdot_true[i];
+        md->state.X[N_MOTION + i] = p->F_lag[i];
+    }
+}
+
+// SPEC Assumption 1 as two indicators: pi/2 - |phi| and pi/2 - |theta| reach 0 where the model ends.
+void modelEventIndicators(const ModelData *md, double z[N_EVENT_INDICATORS]) {
+    z[0] = PI / 2 - fabs(md->state.X[PHI]);
+    z[1] = PI / 2 - fabs(md->state.X[THETA]);
+}
+
+int modelMustTerminate(const ModelData *md, const Logger *log) {
+    int i;
+    for (i = 1; i <= 2; i++) {
+        if (!(fabs(md->state.X[i]) < PI / 2)) {
+            logDiscard(log, "Assumption 1 violated: |%s| reached pi/2 at t = %.6f s (%s = %.6f rad); the plant "
+                       "terminates the simulation.", CHANNEL[i], md->time, CHANNEL[i], md->state.X[i]);
+            return 1;
+        }
+    }
+    return 0;
+}
+#endif
