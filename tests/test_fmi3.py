@@ -89,3 +89,14 @@ def test_paper_scenario_is_bit_identical_in_fmi2_and_fmi3(fmi3: dict[str, Path],
         runs[version] = closed_loop(plant, controller, sections, stop, h, coupling == "jacobi")
     assert runs["2.0"].shape == (40001, 13)
     assert np.array_equal(runs["2.0"], runs["3.0"])
+
+
+def test_the_readme_command_runs_an_fmi3_fmu(fmi3: dict[str, Path], tmp_path: Path) -> None:
+    """README, "The FMUs": fmpy simulate build/fmus/fmi3/QuadrotorPlant.fmu --stop-time 5."""
+    assert "fmpy simulate build/fmus/fmi3/QuadrotorPlant.fmu --stop-time 5" in (ROOT / "README.md").read_text()
+    fmpy = Path(sys.executable).parent / "fmpy"
+    out = tmp_path / "plant3.csv"
+    subprocess.run([str(fmpy), "simulate", str(fmi3[PLANT]), "--stop-time", "5", "--output-file", str(out)],
+                   check=True, capture_output=True)
+    lines = out.read_text().splitlines()
+    assert lines[0] == '"time","x","xdot"' and lines[-1].startswith("5.0,")
