@@ -44,6 +44,7 @@ class Variable:
     max: float
     description: str
     index: int                 # 1-based position in ModelVariables (what ModelStructure counts)
+    derivative: int | None = None   # Model Exchange: the index of the state this is the derivative of
 
 
 @dataclass(frozen=True)
@@ -189,7 +190,8 @@ def _variable(path: Path, index: int, sv: ET.Element) -> Variable:
     return Variable(name, int(sv.get("valueReference", "-1")), t.tag, sv.get("causality", "local"),
                     sv.get("variability", "continuous"), sv.get("initial"), start, t.get("unit", ""),
                     t.get("displayUnit", ""), bound("min", -math.inf), bound("max", math.inf),
-                    sv.get("description", ""), index)
+                    sv.get("description", ""), index,
+                    int(t.get("derivative")) if t.get("derivative") is not None else None)
 
 
 def _unit(u: ET.Element) -> Unit:

@@ -7,7 +7,9 @@
 
 #include <stddef.h>
 
-#include "fmi2Functions.h"
+// The FMI 3.0 binary keeps the FMI 2.0 entry points as its hidden core
+// (fmi2_core.h); the FMI 2.0 binary exports them.
+#include "fmi2_core.h"
 
 #define PI 3.14159265358979323846
 // The shortest period or internal step a model accepts (s): with it the shared
@@ -29,6 +31,8 @@ typedef struct {
     double min;             // -INFINITY / INFINITY when the XML gives none
     double max;
     const char *unit;       // "" when the XML gives none
+    unsigned count;         // FMI 3.0: values at this value reference (an array's first element holds
+                            // them all, its other elements have 0: FMI 3.0 names the array once)
 } VariableInfo;
 
 #include "model_vars.h"   // generated: ModelVariables, findVariable, setStartValues
@@ -90,5 +94,22 @@ double modelNextEventTime(const ModelData *md);
 // At least the number of times modelNextEventTime would cut the internal grid
 // over (t0, t1]: the shared loop counts them against its cap before it starts.
 double modelEventCount(const ModelData *md, double t0, double t1);
+
+#ifdef MODEL_EXCHANGE
+// ---- Model Exchange hooks, only for a model whose modelDescription has a
+// ModelExchange element (build.py then defines MODEL_EXCHANGE, the number of
+// states and event indicators, and where the states and derivatives are in
+// ModelVariables). The shared layer reads states and derivatives from the
+// variables that modelCalculateValues fills; times events are modelNextEventTime.
+
+// The importer has written new continuous states into md->var: take them into the internal state.
+void modelSetContinuousStates(ModelData *md);
+
+// The event indicators at md->time from the internal state (a sign change is an event).
+void modelEventIndicators(const ModelData *md, double z[N_EVENT_INDICATORS]);
+
+// At an event: 1, with a sentence, if the model must stop there (it left its domain).
+int modelMustTerminate(const ModelData *md, const Logger *log);
+#endif
 
 #endif

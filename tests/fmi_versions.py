@@ -1,0 +1,260 @@
+"""One FMU instance behind the same small interface in FMI 2.0 and FMI 3.0, through
+fmpy's FMU2Slave and FMU3Slave: values by their FMI 2.0 names (b[1]) or by array
+(b, four values), and a loop that makes the cosim master's calls (master.py,
+_Loop.run) so that a run through either version can be compared bit for bit."""
+from __future__ import annotations
+
+import zipfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@dataclass
+class Versioned:
+    """A started instance of one FMU, FMI 2.0 or 3.0, with values set and got as flat lists."""
+    version: str
+    slave: Any
+    vrs: dict[str, tuple[int, int, str]]   # base name -> (first value reference, count, type)
+    messages: list[str] = field(default_factory=list)   # what an FMI 3.0 instance logged
+
+    def set(self, name: str, values: list[Any]) -> None:
+        for vr, value, type_ in self._refs(name, values):
+            if type_ in ("Real", "Float64"):
+                self.slave.setReal(vr, value) if self.version == "2.0" else self.slave.setFloat64(vr, value)
+            elif type_ in ("Integer", "Int32"):
+                self.slave.setInteger(vr, value) if self.version == "2.0" else self.slave.setInt32(vr, value)
+            else:
+                self.slave.setBoolean(vr, value)
+
+    def _refs(self, name: str, values: list[Any]) -> list[tuple[list[int], list[Any], str]]:
+        vr, count, type_ = self.vrs[name]
+        if self.version == "2.0":
+            return [([vr + k for k in range(count)], list(values), type_)]
+        return [([vr], list(values), type_)]
+
+    def get(self, names: list[str]) -> list[float]:
+        vrs = [vr for name in names for vr in self._expand(name)]
+        if self.version == "2.0":
+            return list(self.slave.getReal(vrs))
+        return list(self.slave.getFloat64([self.vrs[n][0] for n in names], nValues=len(vrs)))
+
+    def _expand(self, name: str) -> list[int]:
+        vr, count, _ = self.vrs[name]
+        return [vr + k for k in range(count)]
+
+    def step(self, t: float, h: float) -> None:
+        if self.version == "2.0":
+            self.slave.doStep(t, h)
+        else:
+            event, terminate, early, last = self.slave.doStep(t, h)
+            assert not terminate and not event and not early and last == t + h
+
+
+def references(md) -> dict[str, tuple[int, int, str]]:
+    """base name -> (first value reference, number of values, type), for FMI 2.0 element names too."""
+    out: dict[str, tuple[int, int, str]] = {}
+    for v in md.modelVariables:
+        if v.causality == "independent":
+            continue
+        base = v.name.split("[")[0]
+        count = int(np.prod([int(d.start) for d in v.dimensions])) if getattr(v, "dimensions", None) else 1
+        if base in out and md.fmiVersion.startswith("2"):
+            first, n, t = out[base]
+            out[base] = (min(first, v.valueReference), n + 1, t)
+        else:
+            out[base] = (v.valueReference, count, v.type)
+    return out
+
+
+def open_instance(fmu: Path, unzip: Path, name: str) -> Versioned:
+    md = read_model_description(str(fmu))
+    folder = unzip / f"{md.fmiVersion}-{fmu.stem}-{name}"
+    with zipfile.ZipFile(fmu) as archive:
+        archive.extractall(folder)
+    if md.fmiVersion == "2.0":
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=str(folder), modelIdentifier=fmu.stem, instanceName=name)
+        slave.instantiate()
+        return Versioned(md.fmiVersion, slave, references(md))
+    messages: list[str] = []
+    slave = FMU3Slave(guid=md.guid, unzipDirectory=str(folder), modelIdentifier=fmu.stem, instanceName=name)
+    slave.instantiate(logMessage=lambda env, status, category, message: messages.append(message.decode()))
+    return Versioned(md.fmiVersion, slave, references(md), messages)
+
+
+def enter_initialization(inst: Versioned, start: float, stop: float) -> None:
+    if inst.version == "2.0":
+        inst.slave.setupExperiment(startTime=start, stopTime=stop)
+    inst.slave.enterInitializationMode(startTime=start, stopTime=stop) if inst.version != "2.0" \
+        else inst.slave.enterInitializationMode()
+
+
+def flat(value: Any) -> list[Any]:
+    if isinstance(value, list):
+        return [x for row in value for x in (row if isinstance(row, list) else [row])]
+    return [value]
+
+
+def closed_loop(plant: Versioned, controller: Versioned, sections: Mapping[str, Mapping[str, Any]],
+                stop: float, h: float, jacobi: bool) -> np.ndarray:
+    """The cosim master's calls (master.py: prepare, then _Loop.run): rows t, x, xdot, u."""
+    for inst, section in ((plant, "plant"), (controller, "controller")):
+        enter_initialization(inst, 0.0, stop)
+        for key, value in sections.get(section, {}).items():
+            inst.set(key, flat(value))
+    controller.set("x", plant.get(["x"]))
+    controller.set("xdot", plant.get(["xdot"]))
+    for inst in (plant, controller):
+        inst.slave.exitInitializationMode()
+    n = int(round(stop / h))
+    rows = np.empty((n + 1, 13))
+    for k in range(n + 1):
+        t = k * h
+        y = plant.get(["x", "xdot"])
+        if jacobi:   # u(t_k) from the inputs of the previous exchange, then exchange
+            u = controller.get(["u"])
+            plant.set("u", u)
+        controller.set("x", y[:4])
+        controller.set("xdot", y[4:])
+        if not jacobi:   # x(t_k) -> controller -> u(t_k) -> plant
+            u = controller.get(["u"])
+            plant.set("u", u)
+        rows[k] = [t, *y, *u]
+        if k == n:
+            break
+        plant.step(t, h)
+        controller.step(t, h)
+    return rows
+
+
+# ------------------------------------------------------------------ one face for the bad-input suite
+
+FMI3_NAMES = {"fmi2SetReal": "fmi3SetFloat64", "fmi2GetReal": "fmi3GetFloat64", "fmi2SetInteger": "fmi3SetInt32",
+              "fmi2Instantiate": "fmi3InstantiateCoSimulation"}
+
+
+def fmi3_name(function: str) -> str:
+    """The FMI 3.0 counterpart of an FMI 2.0 function name, as the FMUs' sentences name it."""
+    return FMI3_NAMES.get(function, "fmi3" + function[4:])
+
+
+@dataclass
+class Face:
+    """An instance of one model through either FMI version, every call giving its status (no exception),
+    values by FMI 2.0 element names (b[2]): in FMI 3.0 the whole array is set, the other elements as last set."""
+    version: str
+    inst: Versioned
+    log: list[str]
+    md: Any
+    arrays: dict[str, list[Any]] = field(default_factory=dict)
+
+    def fn(self, function: str) -> str:
+        return function if self.version == "2.0" else fmi3_name(function)
+
+    def last(self) -> str:
+        return self.log[-1] if self.log else ""
+
+    def _raw(self, function: str, *args: Any) -> int:
+        slave = self.inst.slave
+        return int(slave._functions[self.fn(function)](slave.component, *args))
+
+    def enter_init(self, start: float = 0.0) -> int:
+        if self.version == "2.0":
+            return self._raw("fmi2SetupExperiment", 0, 0.0, start, 0, 0.0) or self._raw("fmi2EnterInitializationMode")
+        return self._raw("fmi2EnterInitializationMode", False, 0.0, start, False, 0.0)
+
+    def exit_init(self) -> int:
+        return self._raw("fmi2ExitInitializationMode")
+
+    def set(self, name: str, value: float) -> int:
+        import ctypes
+        base, vr, type_ = self._target(name)
+        if self.version == "2.0":
+            return self._raw("fmi2SetReal" if type_ == "Real" else "fmi2SetInteger", (ctypes.c_uint * 1)(vr), 1,
+                             (ctypes.c_double * 1)(value) if type_ == "Real" else (ctypes.c_int * 1)(int(value)))
+        values = list(self.arrays.get(base, self._starts(base)))
+        values[self._element(name)] = value
+        ctype = ctypes.c_double if type_ == "Float64" else ctypes.c_int32
+        status = self._raw("fmi2SetReal" if type_ == "Float64" else "fmi2SetInteger", (ctypes.c_uint * 1)(vr), 1,
+                           (ctype * len(values))(*values), len(values))
+        if status == 0:
+            self.arrays[base] = values
+        return status
+
+    def start(self, name: str) -> float:
+        """The modelDescription's start value of element (or scalar) name."""
+        if self.version == "2.0":
+            return float(next(v for v in self.md.modelVariables if v.name == name).start)
+        return self._starts(name.split("[")[0])[self._element(name)]
+
+    def _target(self, name: str) -> tuple[str, int, str]:
+        base = name.split("[")[0]
+        wanted = name if self.version == "2.0" else base
+        v = next(v for v in self.md.modelVariables if v.name == wanted)
+        return base, v.valueReference, v.type
+
+    def _starts(self, base: str) -> list[Any]:
+        v = next(v for v in self.md.modelVariables if v.name == base)
+        return [float(x) for x in str(v.start).split()]
+
+    def _element(self, name: str) -> int:
+        v = next(v for v in self.md.modelVariables if v.name == name.split("[")[0])
+        if "[" not in name:
+            return 0
+        indices = [int(i) - 1 for i in name[name.index("[") + 1:-1].split(",")]
+        dims = [int(d.start) for d in v.dimensions]
+        flat_index = 0
+        for i, d in zip(indices, dims):
+            flat_index = flat_index * d + i
+        return flat_index
+
+    def do_step(self, t: float, h: float) -> int:
+        """The step's status; for FMI 3.0 also checks that terminateSimulation says what fmi2Terminated says."""
+        import ctypes
+        if self.version == "2.0":
+            return self._raw("fmi2DoStep", ctypes.c_double(t), ctypes.c_double(h), 1)
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        status = self._raw("fmi2DoStep", ctypes.c_double(t), ctypes.c_double(h), True,
+                           *[ctypes.byref(f) for f in flags], ctypes.byref(last))
+        self.terminate_simulation, self.last_successful_time = flags[1].value, last.value
+        return status
+
+    def free(self) -> None:
+        self.inst.slave.freeInstance()
+
+
+def open_face(fmu: Path, unzip: Path, name: str = "face") -> Face:
+    """A Face on a new instance; FMI 2.0 through fmpy's FMU2Slave with a capturing logger."""
+    md = read_model_description(str(fmu))
+    if md.fmiVersion != "2.0":
+        inst = open_instance(fmu, unzip, name)
+        return Face("3.0", inst, inst.messages, md)
+    from fmu_support import instantiate, load_fmu
+    loaded = load_fmu(fmu, unzip / f"face-{name}")
+    fmu2 = instantiate(loaded, name)
+    log = _Messages(fmu2.log)
+    return Face("2.0", Versioned("2.0", fmu2.slave, references(md)), log, md)
+
+
+class _Messages(list):
+    """The message texts of fmu_support's (status, category, message) log, as it grows."""
+    def __init__(self, log: list[tuple[int, str, str]]):
+        super().__init__()
+        self._log = log
+
+    def __getitem__(self, k):  # type: ignore[override]
+        return self._log[k][2]
+
+    def __len__(self) -> int:
+        return len(self._log)
+
+    def __bool__(self) -> bool:
+        return bool(self._log)
