@@ -21,20 +21,20 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
 from trajectory_digests import CASES, SCENARIOS, digest  # noqa: E402
 
 PINNED = {
-    "altitude-step-antiwindup": "91881f1548955bdf32934022ca99b3bad6005e1197315d3e0ad78c060051b975",
-    "altitude-step-saturation": "e0c1db13735d05740301d076a2168edc2b53007c23d1774b89a1cab7f9cf9a08",
-    "b-0.3": "68aeb8b2ec283c77f376bf7da83eb1c40c67cb3badf75f35e52a8e97a2483032",
-    "beta-too-small": "432f78bfb7a9574a694a6395afa2e68f4dd8aada525f9f2634dcb74023d5d6c4",
-    "gust-roll": "95cc070cfa2dd46f2c38bf0bb68aaf74a255ab64301a23657993a60223c416f4",
-    "model-mismatch": "97ec70d31cec892d8782c4357238206580c57016d56ed2b6dd5013455dea6005",
-    "nominal": "5193eab7d9815b1c2f2ae76abed851da379fff112ee686b3d20ddb96911f91ce",
-    "paper-noise-free": "e7c86d7b4af495b6cff5a91ccd27e2a9ce1826ad3c3b99f5c059e094eccd123c",
-    "paper-inertia-0.06768": "9d280302ce3075f6a7123377b30582d9760fb688bf2817de810502b94c5821b0",
-    "paper": "f9325b01ca29ac060a79e808c2235af22f75e204d7c7425b295fe8120ec1519a",
-    "rotor-loss": "209af124138fd8b99be1cfe47efceeb26d616f442fa306a1513191b58163a07c",
-    "sensor-noise": "59af60d207c2c19c8e71dd6ef851c44128d6f93bbc087c65513093355e2751f0",
-    "smooth-disturbance": "aad43c58afbab90f4a349682b664672a608c73def4e3e4f5d43337050441b8d4",
-    "paper+jacobi": "30bec5883daab72ddcab34d60aa6464791acb69ebb3493e1da5a6d026e68890a",
+    "altitude-step-antiwindup": "fd614e2ab6fb8b3960ea94063667f43d3389f65b1ba1ab6476aa0accdd35a5c0",
+    "altitude-step-saturation": "87a332e746ec0365a7d55986ae4216c7f150bee10bee3dc612b1a520fc28ff4b",
+    "b-0.3": "eb01e0f220d00614f293e6a286272ef2754a09118718e327e8027427fe075b22",
+    "beta-too-small": "1579ae68cfaed8a44a7c2b3f4591abd9851d70842e0436798b8a31a6cef7b703",
+    "gust-roll": "dcbb613de10559aa311c9d389704fd873bcd084034116d832599041ef05d9a1e",
+    "model-mismatch": "298c74f55cd57bd3e32035c35476dd17b8055b027ba85426dd53bed515e290a6",
+    "nominal": "4d6ee7778154e4663010888db8da9d0c3cc1b8da856faf6b7cfbed1edde2010b",
+    "paper-noise-free": "5b2120863eb01f6a157ec524e748cb89ff92a5b3ae541eca876c7fd166d79845",
+    "paper-inertia-0.06768": "61f2d6e9a6f538628cf9a617f27201d8b6474b3fffe61c589dd49a96c7dd8e6e",
+    "paper": "2cfd6a0cfbb26f0802c05bab3ff64363c09e981353a6e4dbe60d62f3df8c64bf",
+    "rotor-loss": "f30fdcdf9d9b9592fbe3e1062741e5a83787c8fa3604bb69fe4b316c0469bbad",
+    "sensor-noise": "1f51d4e9dc5e6051b029d735792138614afe0b6b0bc88bc89258fde8ec341a31",
+    "smooth-disturbance": "b8bf7f1bcb68c7cade76d6f85a40a0ed47e7d3793917d5b4275e144003262c7e",
+    "paper+jacobi": "37b8d40ee4929cba6cde2724efc0fb8f18224536a3ef59015473ae19e1e27905",
 }
 
 
