@@ -95,6 +95,15 @@ double modelNextEventTime(const ModelData *md);
 // over (t0, t1]: the shared loop counts them against its cap before it starts.
 double modelEventCount(const ModelData *md, double t0, double t1);
 
+// The two event hooks of a model with no events of its own (a sampled
+// controller, a sensor): nothing cuts the internal grid. Write it once in model.c.
+#define MODEL_WITHOUT_EVENTS                                                        \
+    double modelNextEventTime(const ModelData *md) { (void)md; return INFINITY; }   \
+    double modelEventCount(const ModelData *md, double t0, double t1) {             \
+        (void)md; (void)t0; (void)t1;                                               \
+        return 0.0;                                                                 \
+    }
+
 #ifdef MODEL_EXCHANGE
 // ---- Model Exchange hooks, only for a model whose modelDescription has a
 // ModelExchange element (build.py then defines MODEL_EXCHANGE, the number of

@@ -138,12 +138,4 @@ fmi2Status modelCheckState(const ModelData *md, const Logger *log) {
 
 double modelInternalStep(const ModelData *md) { return md->var.h_int; }
 
-double modelNextEventTime(const ModelData *md) {
-    (void)md;
-    return INFINITY;
-}
-
-double modelEventCount(const ModelData *md, double t0, double t1) {
-    (void)md; (void)t0; (void)t1;
-    return 0.0;
-}
+MODEL_WITHOUT_EVENTS

@@ -49,12 +49,4 @@ double modelInternalStep(const ModelData *md) {
     return 1.0;
 }
 
-double modelNextEventTime(const ModelData *md) {
-    (void)md;
-    return INFINITY;
-}
-
-double modelEventCount(const ModelData *md, double t0, double t1) {
-    (void)md; (void)t0; (void)t1;
-    return 0.0;
-}
+MODEL_WITHOUT_EVENTS
