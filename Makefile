@@ -56,4 +56,4 @@ clean:
 # the README's table "The paper's claims over seeds".
 claims: fmus
 	$(PY) -m cosim campaign scenarios/campaigns/noisy-claims.toml --overwrite --no-plots --quiet
-	$(PY) -m cosim.claims results/campaigns/noisy-claims/runs.csv
+	$(PY) -m cosim.theory.claims results/campaigns/noisy-claims/runs.csv

@@ -951,10 +951,10 @@ def main(argv: list[str] | None = None) -> int:
         if not sanitize:
             loop = build_native_loop(ROOT / "build" / "lib" / "libcosimloop.so")
             print(f"built {loop.relative_to(ROOT)}")
-            from cosim.container import build_paper_closed_loop  # ClosedLoop.fmu, the paper's defaults
+            from cosim.exchange.container import build_paper_closed_loop  # ClosedLoop.fmu, the paper's defaults
             closed = build_paper_closed_loop(out, ROOT / "scenarios" / "paper.toml", out / "ClosedLoop.fmu")
             print(f"built {closed.relative_to(ROOT) if closed.is_relative_to(ROOT) else closed}")
-            from cosim.ssp import build_paper_ssp  # the same loop as an SSP 1.0 package
+            from cosim.exchange.ssp import build_paper_ssp  # the same loop as an SSP 1.0 package
             package = build_paper_ssp(out, ROOT / "scenarios" / "paper.toml", ROOT / "build" / "paper.ssp")
             print(f"built {package.relative_to(ROOT)}")
     except BuildError as error:

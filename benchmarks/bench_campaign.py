@@ -26,9 +26,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.campaign import run_campaign  # noqa: E402
+from cosim.campaigns.runner import run_campaign  # noqa: E402
 from machine_load import MachineLoad  # noqa: E402
-from cosim.campaign_spec import parse_campaign  # noqa: E402
+from cosim.campaigns.spec import parse_campaign  # noqa: E402
 from cosim.master import Simulator  # noqa: E402
 from cosim.metrics import compute  # noqa: E402
 from cosim.run import load_scenario  # noqa: E402

@@ -47,10 +47,10 @@ def _output_overrides(args: argparse.Namespace) -> list[str]:
 
 def _verify(args: argparse.Namespace) -> int:
     from .run import load_scenario
-    from .verify import table, verify_scenario, write_json
+    from .theory.verify import table, verify_scenario, write_json
     path = Path(args.scenario)
     scenario = load_scenario(path, args.set)
-    from .beta_sweep import parse_beta_values
+    from .theory.beta_sweep import parse_beta_values
     values = parse_beta_values(args.beta_values) if args.beta_sweep or args.beta_values else None
     out = Path(args.out) if args.out else Path("results") / path.stem
     check_writable(out)   # before the simulation and CasADi's minutes, not after
@@ -59,7 +59,7 @@ def _verify(args: argparse.Namespace) -> int:
     print(table(verification))
     print(f"wrote verify.json to {out}/")
     if values is not None or args.beta_sweep:
-        from .beta_sweep import beta_sweep, sweep_table, write_sweep
+        from .theory.beta_sweep import beta_sweep, sweep_table, write_sweep
         sweep = beta_sweep(scenario, verification.report, values)
         write_sweep(sweep, out / "beta_sweep.json")
         print(sweep_table(sweep))
@@ -68,7 +68,7 @@ def _verify(args: argparse.Namespace) -> int:
 
 
 def _campaign(args: argparse.Namespace) -> int:
-    from .campaign import CampaignError, load_campaign, run_campaign, summary
+    from .campaigns.runner import CampaignError, load_campaign, run_campaign, summary
     if args.workers < 1:
         raise CampaignError(f"--workers {args.workers}: a local cluster needs at least 1 worker")
     if args.resume and args.overwrite:
@@ -107,7 +107,7 @@ def _compare(args: argparse.Namespace) -> int:
 
 
 def _compare_campaign(args: argparse.Namespace, names: list[str]) -> int:
-    from .campaign import CampaignError, summary
+    from .campaigns.runner import CampaignError, summary
     from .compare import compare_campaign
     if args.workers < 1:
         raise CampaignError(f"--workers {args.workers}: a local cluster needs at least 1 worker")

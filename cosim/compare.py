@@ -191,13 +191,13 @@ def compare(path: str | Path, names: list[str] | tuple[str, ...] = DEFAULT, over
 def compare_campaign(path: str | Path, names: list[str] | tuple[str, ...], overrides: list[str] | None = None,
                      out_dir: Path | None = None, plots: bool = True, **options: Any) -> dict[str, Any]:
     """The campaign once per controller, into out_dir/<name>/, and their outcome maps side by side in
-    out_dir/outcome_maps.png; options go to cosim.campaign.run_campaign (workers, scheduler, ...)."""
-    from .campaign import load_campaign, run_campaign
+    out_dir/outcome_maps.png; options go to cosim.campaigns.runner.run_campaign (workers, scheduler, ...)."""
+    from .campaigns.runner import load_campaign, run_campaign
     campaign = load_campaign(path, overrides)
     out_dir = Path(out_dir) if out_dir else Path("results") / "compare" / "campaigns" / campaign.name
     results = {n: run_campaign(campaign, out_dir / n, controller=n, plots=plots, **options) for n in names}
     if plots and len(campaign.grid) >= 2 and all(len(r.table) for r in results.values()):
-        from .campaign_plots import outcome_maps
+        from .campaigns.plots import outcome_maps
         outcome_maps(campaign, {n: r.table for n, r in results.items()}, out_dir / "outcome_maps.png")
     return results
 

@@ -22,8 +22,8 @@ class RunOutput:
 def load_scenario(path: str | Path, overrides: list[str] | None = None, fmu_dir: Path | None = None) -> Scenario:
     """A checked scenario: a TOML file, or an SSP package (.ssp) or SystemStructureDescription (.ssd);
     its system and parameter names are checked against the FMUs' interfaces."""
-    if Path(path).suffix in (".ssp", ".ssd"):   # SSP 1.0 (cosim.ssp)
-        from . import ssp
+    if Path(path).suffix in (".ssp", ".ssd"):   # SSP 1.0 (cosim.exchange.ssp)
+        from .exchange import ssp
         return ssp.load(path, overrides, fmu_dir)
     return load(path, overrides, fmu_dir)
 

@@ -101,7 +101,7 @@ def from_table(table: Any, source: str, fmu_dir: Path | None = None) -> System:
         if set(table) != {"file"}:
             raise SystemDescriptionError(f"{where} file: names the whole system; leave out components and "
                                          f"connections")
-        from . import ssp
+        from .exchange import ssp
         return ssp.read_system(Path(source).parent / str(table["file"]))
     components = _components(table, where, Path(source).parent, fmu_dir)
     return System(Path(source).stem, components, expand_wiring(components, _wiring(table, where), where))
@@ -141,7 +141,7 @@ def component_names(data: dict[str, Any], source: str) -> list[str]:
     if not isinstance(table, dict):
         return list(PAPER_MODELS)
     if "file" in table:
-        from . import ssp
+        from .exchange import ssp
         return list(ssp.read_system(Path(source).parent / str(table["file"])).components)
     given = list(table.get("components", {}) if isinstance(table.get("components"), dict) else {})
     return given if "connections" in table else list(dict.fromkeys(list(PAPER_MODELS) + given))

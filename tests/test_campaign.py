@@ -16,14 +16,14 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-import cosim.campaign_tasks
+import cosim.campaigns.tasks
 import cosim.interface
-from cosim import campaign_table, metrics, text, verify
-from cosim.campaign import _connect, load_campaign, prepare_output, run_campaign, tasks
-from cosim.campaign_spec import CampaignError
+from cosim.campaigns import table, metrics, text, verify
+from cosim.campaigns.runner import _connect, load_campaign, prepare_output, run_campaign, tasks
+from cosim.campaigns.spec import CampaignError
 from cosim.system import PAPER_MODELS
-from cosim.campaign_table import comparable
-from cosim.campaign_tasks import METRIC_COLUMNS, execute
+from cosim.campaigns.table import comparable
+from cosim.campaigns.tasks import METRIC_COLUMNS, execute
 from cosim.fmu import DEFAULT_FMU_DIR, FMUError
 from cosim.master import Simulator
 from cosim.run import run_scenario
@@ -191,7 +191,7 @@ BAD = [
 
 @pytest.mark.parametrize("text, key, words", BAD)
 def test_bad_campaign_names_file_and_key(tmp_path: Path, text: str, key: str, words: str):
-    from cosim.campaign import validate
+    from cosim.campaigns.runner import validate
     ensure_fmus()
     path = tmp_path / "bad.toml"
     base = "" if text.startswith(("base", "bsae")) else f'base = "{SCENARIOS / "paper.toml"}"\n'
@@ -214,7 +214,7 @@ def test_cli_campaign_runs_on_its_own_local_cluster(small: Path, tmp_path: Path)
     assert again.returncode == 2 and "--resume" in again.stderr
 
 
-def quick_task(small: Path, *overrides: str, **changes) -> cosim.campaign_tasks.Task:
+def quick_task(small: Path, *overrides: str, **changes) -> cosim.campaigns.tasks.Task:
     """The campaign's first run, 0.1 s long, with these overrides added (or fields changed)."""
     task = tasks(load_campaign(small))[0]
     return dataclasses.replace(task, overrides=(*task.overrides, "simulation.stop_time=0.1", *overrides), **changes)
@@ -229,7 +229,7 @@ def test_a_refused_scenario_is_an_error_row(small: Path, overrides: tuple[str, .
 def test_an_fmu_error_is_an_error_row(small: Path, monkeypatch: pytest.MonkeyPatch):
     def fails(result):
         raise FMUError("plant", "fmi2DoStep", 3, ["the plant refused"])
-    monkeypatch.setattr(cosim.campaign_tasks, "compute", fails)
+    monkeypatch.setattr(cosim.campaigns.tasks, "compute", fails)
     row = execute(quick_task(small))
     assert row["status"] == "Error" and "the plant refused" in row["message"]
 
@@ -238,7 +238,7 @@ def test_an_fmu_error_is_an_error_row(small: Path, monkeypatch: pytest.MonkeyPat
 def test_an_infrastructure_fault_is_raised_for_dask_to_retry(small: Path, monkeypatch: pytest.MonkeyPatch, fault):
     def fails(result):
         raise fault("the worker, not the run")
-    monkeypatch.setattr(cosim.campaign_tasks, "compute", fails)
+    monkeypatch.setattr(cosim.campaigns.tasks, "compute", fails)
     with pytest.raises(fault):
         execute(quick_task(small))
     monkeypatch.undo()
@@ -283,7 +283,7 @@ def test_an_unreachable_scheduler_leaves_no_output(small: Path, tmp_path: Path):
 
 def test_a_header_only_runs_csv_counts_as_absent(small: Path, tmp_path: Path):
     campaign = load_campaign(small)
-    (tmp_path / "runs.csv").write_text(",".join(cosim.campaign_tasks.columns(campaign.parameters)) + "\n")
+    (tmp_path / "runs.csv").write_text(",".join(cosim.campaigns.tasks.columns(campaign.parameters)) + "\n")
     assert prepare_output(campaign, tmp_path, resume=False, overwrite=False) == set()
     with (tmp_path / "runs.csv").open("a") as f:
         f.write("0,deadbeef0000\n")                                  # one run: now it is protected

@@ -8,10 +8,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from cosim.campaign import load_campaign, tasks
-from cosim.campaign_plots import plot_campaign
-from cosim.campaign_table import holds_definition, summary, verdicts
-from cosim.campaign_tasks import execute
+from cosim.campaigns.runner import load_campaign, tasks
+from cosim.campaigns.plots import plot_campaign
+from cosim.campaigns.table import holds_definition, summary, verdicts
+from cosim.campaigns.tasks import execute
 
 from cosim_support import SCENARIOS, ensure_fmus
 

@@ -10,8 +10,8 @@ import json
 import pandas as pd
 import pytest
 
-from cosim import claims
-from cosim.campaign import load_campaign, run_campaign
+from cosim.theory import claims
+from cosim.campaigns.runner import load_campaign, run_campaign
 
 from cosim_support import SCENARIOS, ensure_fmus
 

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-import cosim.campaign_spec
+import cosim.campaigns.spec
 import cosim.scenario
-from cosim.campaign import _connect
+from cosim.campaigns.runner import _connect
 from cosim.exits import EXIT_BUG, EXIT_CODES
 
 from cli_fuzz import case, describe, problems, run, seed_files
@@ -42,7 +42,7 @@ def test_no_input_lets_a_traceback_reach_the_user(tmp_path: Path, scheduler: str
     # Short runs and small campaigns, so that a case costs well under a second (the bounds themselves
     # are tested in test_cli_hardening.py).
     monkeypatch.setattr(cosim.scenario, "MAX_STEPS", 20_000)
-    monkeypatch.setattr(cosim.campaign_spec, "MAX_RUNS", 20)
+    monkeypatch.setattr(cosim.campaigns.spec, "MAX_RUNS", 20)
     seeds = seed_files(tmp_path)
     indices = [int(ONLY)] if ONLY is not None else range(CASES)
     failures, codes = [], Counter()

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from cosim.campaign_spec import MAX_RUNS
+from cosim.campaigns.spec import MAX_RUNS
 from cosim.scenario import MAX_STEPS
 
 from cli_support import PYTHON, ROOT, assert_clean, cosim, namespace

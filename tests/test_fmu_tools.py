@@ -16,7 +16,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
 import vdmcheck  # noqa: E402
 
-from cosim.container import build_paper_closed_loop  # noqa: E402
+from cosim.exchange.container import build_paper_closed_loop  # noqa: E402
 from cosim.master import Simulator  # noqa: E402
 from cosim.scenario import load  # noqa: E402
 

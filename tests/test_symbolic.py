@@ -1,4 +1,4 @@
-"""The C FMUs checked against the CasADi statement of SPEC sections 1-2 (cosim.symbolic).
+"""The C FMUs checked against the CasADi statement of SPEC sections 1-2 (cosim.theory.symbolic).
 
 Real FMUs through fmpy's FMU2Slave, real CasADi: the plant's accelerations and
 trajectory, the controller's integral-form law, the equivalence of that form
@@ -20,8 +20,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from cosim import symbolic as sym
-from cosim import theorem
+from cosim.theory import symbolic as sym
+from cosim.theory import theorem
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU_DIR = ROOT / "build" / "fmus"

@@ -134,7 +134,7 @@ def test_the_three_component_system_as_one_fmu_is_the_gauss_seidel_master(sims, 
     """ClosedLoop.fmu of the three components copies each connection in the gauss-seidel position of its
     source (plant, sensor, controller): fmpy's run of it is cosim's gauss-seidel run."""
     from fmpy import simulate_fmu
-    from cosim.container import build_system_fmu
+    from cosim.exchange.container import build_system_fmu
     toml = load_scenario(three(tmp_path, sensor, "[sensor]", "bias = [0.2, 0.01, 0.0, 0.0]"),
                          ["simulation.stop_time=2.0"])
     values = {f"{c}.{k}": v for c in toml.system.components for k, v in toml.parameters(c).items()}
@@ -332,7 +332,7 @@ def test_an_unconnected_input_without_a_start_runs_once_the_scenario_gives_it_a_
 
 
 def test_a_campaign_varies_the_values_of_any_component_of_its_base_system(sensor, tmp_path):
-    from cosim.campaign_spec import CampaignError, load_campaign
+    from cosim.campaigns.spec import CampaignError, load_campaign
     base = three(tmp_path, sensor)
     campaign = tmp_path / "bias.toml"
     campaign.write_text(f'base = "{base.name}"\n[grid]\n"sensor.bias[1]" = [0.0, 0.1, 0.2]\n')

@@ -8,9 +8,9 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from cosim import interval
-from cosim import symbolic as sym
-from cosim import theorem
+from cosim.theory import interval
+from cosim.theory import symbolic as sym
+from cosim.theory import theorem
 
 PAPER_B = {"b[1]": 0.8, "b[2]": 0.5, "b[3]": 0.7, "b[4]": 0.6}
 SMOOTH = {**PAPER_B, **{f"sin_amp[{i},1]": 0.1 for i in range(1, 5)}, **{f"sin_amp[{i},2]": 0.02 for i in range(1, 5)},

@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.container import ContainerError, build_closed_loop, build_paper_closed_loop
+from cosim.exchange.container import ContainerError, build_closed_loop, build_paper_closed_loop
 from cosim.master import Simulator
 from cosim.scenario import ScenarioError, load
-from cosim.ssp import build_paper_ssp
-from cosim import ssp as ssp_module
+from cosim.exchange.ssp import build_paper_ssp
+from cosim.exchange import ssp as ssp_module
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = ROOT / "scenarios" / "paper.toml"

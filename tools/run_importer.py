@@ -6,7 +6,7 @@
 OUT.npy holds one row per communication point t_1 .. t_STEPS (after each step):
 time, then every component's Real outputs in the SSP's order (for build/paper.ssp:
 plant x[1..4], xdot[1..4], controller u[1..4]). The components and their
-interfaces are read from the SSP (cosim.ssp.read_system), nothing is listed here. The tests run this in a
+interfaces are read from the SSP (cosim.exchange.ssp.read_system), nothing is listed here. The tests run this in a
 subprocess, so that an importer that crashes on a bad FMU fails the test rather
 than the test session. Ecos needs the tbb package's libtbb on LD_LIBRARY_PATH
 (tools/importers_env() sets it).
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from cosim import ssp  # noqa: E402  (the repository's own package, when run as a script)
+from cosim.exchange import ssp  # noqa: E402  (the repository's own package, when run as a script)
 from cosim.system import System  # noqa: E402
 
 

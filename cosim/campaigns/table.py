@@ -17,11 +17,11 @@ from typing import Any
 
 import pandas as pd
 
-from .campaign_spec import Campaign, CampaignError
-from .campaign_tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
-from .channels import CHANNELS, ERROR_UNITS
-from .metrics import FINAL_FRACTION
-from .text import number, table as aligned
+from .spec import Campaign, CampaignError
+from .tasks import METRIC_COLUMNS, VOLATILE_COLUMNS, columns
+from ..channels import CHANNELS, ERROR_UNITS
+from ..metrics import FINAL_FRACTION
+from ..text import number, table as aligned
 
 
 def _line(values: list[Any]) -> str:

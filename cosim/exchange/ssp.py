@@ -27,10 +27,10 @@ from pathlib import Path
 from typing import Any
 from xml.sax.saxutils import escape, quoteattr
 
-from . import interface
-from .errors import ScenarioError
-from .scenario import Scenario, apply_overrides, parse
-from .system import Connection, System
+from .. import interface
+from ..errors import ScenarioError
+from ..scenario import Scenario, apply_overrides, parse
+from ..system import Connection, System
 
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -121,7 +121,7 @@ def write_ssp(scenario: Scenario, target: Path) -> Path:
 
 def build_paper_ssp(fmu_dir: Path, scenario_path: Path, target: Path) -> Path:
     """build.py: the paper's scenario as an SSP."""
-    from .scenario import load
+    from ..scenario import load
     return write_ssp(load(scenario_path, fmu_dir=fmu_dir), target)
 
 

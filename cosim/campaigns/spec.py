@@ -39,8 +39,8 @@ from typing import Any
 
 import numpy as np
 
-from .scenario import ScenarioError, _allowed, read_toml
-from .system import component_names
+from ..scenario import ScenarioError, _allowed, read_toml
+from ..system import component_names
 
 CAMPAIGN_KEYS = {"name", "description", "base", "set", "grid", "random"}
 RANDOM_KEYS = {"seed", "samples", "parameters"}
@@ -253,7 +253,7 @@ def expand(c: Campaign) -> list[Run]:
 
 def parse_campaign(data: dict[str, Any], source: Path, overrides: list[str] | None = None) -> Campaign:
     """A Campaign from the TOML's tables; overrides (--set texts) join [set] and win over it."""
-    from .scenario import parse_override
+    from ..scenario import parse_override
     for key in data:
         if key not in CAMPAIGN_KEYS:
             _fail(source, key, _allowed(key, CAMPAIGN_KEYS))

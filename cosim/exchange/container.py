@@ -33,9 +33,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import escape
 
-from . import interface
-from .errors import SystemDescriptionError
-from .system import PAPER_WIRING, Connection, System, check, expand_wiring
+from .. import interface
+from ..errors import SystemDescriptionError
+from ..system import PAPER_WIRING, Connection, System, check, expand_wiring
 
 CONTAINER_VERSION = "0.1.0"      # the configuration version fmpy 0.3.32's binary accepts
 JSON_TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
@@ -120,7 +120,7 @@ def model_description(system: System, exposed: list[tuple[str, str, object]],
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="ClosedLoop" guid="{guid}"
   description="{escape(description)}"
-  generationTool="cosim.container (fmpy {CONTAINER_VERSION} container binary)"
+  generationTool="cosim.exchange.container (fmpy {CONTAINER_VERSION} container binary)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="container_fmu" canHandleVariableCommunicationStepSize="true"/>
   <UnitDefinitions>
@@ -237,7 +237,7 @@ def build_closed_loop(fmus: dict[str, Path], target: Path, parameters: dict[str,
 
 def build_paper_closed_loop(fmu_dir: Path, scenario_path: Path, target: Path) -> Path:
     """ClosedLoop.fmu of the scenario's system, with its values as the defaults (build.py calls this)."""
-    from .scenario import load
+    from ..scenario import load
     scenario = load(scenario_path, fmu_dir=fmu_dir)
     parameters = {f"{c}.{k}": v for c in scenario.system.components for k, v in scenario.parameters(c).items()}
     return build_system_fmu(scenario.system, target, parameters, scenario.start_time, scenario.stop_time,

@@ -5,7 +5,7 @@ algorithm CasADi evaluates) once, on numpy arrays of lower and upper ends, so
 K boxes are enclosed at the cost of one vectorised pass. Every result is
 widened outward by one ulp (two for sin and cos, whose libm result is within
 one ulp), so the enclosure holds in floating point too, not only in exact
-arithmetic. Used by cosim.theorem to bound a signal's derivative over each
+arithmetic. Used by cosim.theory.theorem to bound a signal's derivative over each
 interval between samples, which turns a sampled maximum into an upper bound
 of the supremum.
 

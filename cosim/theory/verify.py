@@ -1,7 +1,7 @@
 """python -m cosim verify: Theorem 1's conditions for one scenario, as a table and verify.json.
 
 The scenario is simulated once (Assumptions 1 and 3 are properties of the run);
-epsilon, zeta_Nd, zeta_Nd_dot and (19) come from cosim.theorem, which derives
+epsilon, zeta_Nd, zeta_Nd_dot and (19) come from cosim.theory.theorem, which derives
 them with CasADi from the same parameters the FMUs receive. The verdict claims
 only what was checked: each condition is listed as holds, fails, holds on the
 run only, or not checked, and the exit status counts the checked ones.
@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 
 from . import theorem
-from .master import RunResult, Simulator
-from .results import _json_safe
-from .scenario import Scenario
-from .text import number, table as aligned
+from ..master import RunResult, Simulator
+from ..results import _json_safe
+from ..scenario import Scenario
+from ..text import number, table as aligned
 
 
 @dataclass

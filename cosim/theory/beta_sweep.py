@@ -19,12 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import metrics as metrics_
+from .. import metrics as metrics_
 from . import theorem
-from .master import Simulator
-from .results import _json_safe
-from .scenario import Scenario, ScenarioError
-from .text import number, table as aligned
+from ..master import Simulator
+from ..results import _json_safe
+from ..scenario import Scenario, ScenarioError
+from ..text import number, table as aligned
 
 CONVERGED_FACTOR = 2.0
 DEFAULT_STEP = 0.05

@@ -34,7 +34,7 @@ The verdict uses the reading it is given and reports the other.
 Sound suprema: a sampled maximum of |s| can only underestimate sup |s|, the
 wrong direction for a sufficient condition. Between two samples t_k, t_k+1,
 |s(t)| <= (|s(t_k)| + |s(t_k+1)| + L_k (t_k+1 - t_k)) / 2 where L_k bounds |s'|
-on [t_k, t_k+1]; L_k is an interval enclosure (cosim.interval) of s' over
+on [t_k, t_k+1]; L_k is an interval enclosure (cosim.theory.interval) of s' over
 that interval, s' from CasADi (Nd_dot, and Nd_ddot = jacobian of Nd_dot), and
 |s(t_k)| is enclosed the same way, rounding included. The excess over the true
 sup is of order |s''| h^2.
@@ -47,8 +47,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from cosim import interval
-from cosim import symbolic as sym
+from cosim.theory import interval
+from cosim.theory import symbolic as sym
 
 Values = Mapping[str, object]
 

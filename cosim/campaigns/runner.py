@@ -34,13 +34,13 @@ from typing import Any, Callable, Iterator
 import pandas as pd
 from tqdm import tqdm
 
-from .campaign_spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
-from .campaign_table import RowWriter, final_table, read_rows, summary, write_final
-from .campaign_tasks import Task, columns, execute, run_scenario
-from . import interrupt
-from .errors import WriteError
-from .fmu import DEFAULT_FMU_DIR
-from .scenario import ScenarioError, check_metrics_window, read_toml
+from .spec import Campaign, CampaignError, load_campaign, probe_values, toml_value
+from .table import RowWriter, final_table, read_rows, summary, write_final
+from .tasks import Task, columns, execute, run_scenario
+from .. import interrupt
+from ..errors import WriteError
+from ..fmu import DEFAULT_FMU_DIR
+from ..scenario import ScenarioError, check_metrics_window, read_toml
 
 RowCallback = Callable[[dict[str, Any]], None]
 
@@ -86,7 +86,7 @@ class CampaignResult:
 def validate(campaign: Campaign, fmu_dir: Path | None = None, controller: str = "rise") -> None:
     """Check every grid value, each distribution's ends and each [set] value against the scenario
     parser and the FMUs' own initialisation, before any run: a fault names the campaign file and key."""
-    from .master import Simulator
+    from ..master import Simulator
     base_data = _base_data(campaign)
     first = campaign.runs[0].values if campaign.runs else {}
     with Simulator(fmu_dir) as sim:
@@ -214,7 +214,7 @@ def run_campaign(campaign: Campaign, out_dir: Path | None = None, workers: int =
         write_final(result.table, out_dir)
         (out_dir / "summary.txt").write_text(summary(campaign, result.table) + "\n", encoding="utf-8")
         if plots and len(result.table):
-            from .campaign_plots import plot_campaign
+            from .plots import plot_campaign
             plot_campaign(campaign, result.table, out_dir)
     return result
 

@@ -20,8 +20,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from . import interface
-from .channels import CHANNELS, N_DOF  # noqa: F401  (sym.CHANNELS, sym.N_DOF for theorem.py)
+from .. import interface
+from ..channels import CHANNELS, N_DOF  # noqa: F401  (sym.CHANNELS, sym.N_DOF for theorem.py)
 
 N_SIN = 2  # sinusoids per channel in the plant's smooth disturbance
 MODEL_DESCRIPTIONS = Path(__file__).resolve().parent.parent / "modelDescription"

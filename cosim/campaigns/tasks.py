@@ -26,13 +26,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import metrics as metrics_
-from .fmu import FMUError
-from .master import Simulator
-from .channels import CHANNELS
-from .metrics import ChannelMetrics, compute
-from .compare import scenario_with
-from .scenario import Scenario, ScenarioError, apply_overrides, parse
+from .. import metrics as metrics_
+from ..fmu import FMUError
+from ..master import Simulator
+from ..channels import CHANNELS
+from ..metrics import ChannelMetrics, compute
+from ..compare import scenario_with
+from ..scenario import Scenario, ScenarioError, apply_overrides, parse
 
 # ChannelMetrics' numbers, in their order; channel and unit are the column's name. Rotor metrics
 # (rotor mode) as rotor1.* .. rotor4.*, NaN when the plant is not in rotor mode.

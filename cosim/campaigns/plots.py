@@ -23,10 +23,10 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.colors import ListedColormap, LogNorm, Normalize  # noqa: E402
 
-from .campaign_spec import Campaign  # noqa: E402
-from .campaign_table import VERDICTS, holds_definition, seconds, settled, verdicts  # noqa: E402
-from .channels import CHANNEL_LABELS as GREEK, CHANNELS, ERROR_UNITS  # noqa: E402
-from .text import number  # noqa: E402
+from .spec import Campaign  # noqa: E402
+from .table import VERDICTS, holds_definition, seconds, settled, verdicts  # noqa: E402
+from ..channels import CHANNEL_LABELS as GREEK, CHANNELS, ERROR_UNITS  # noqa: E402
+from ..text import number  # noqa: E402
 
 VERDICT_COLOURS = ("#4caf50", "#ffc107", "#e53935", "#212121")
 NO_DATA = "#bdbdbd"

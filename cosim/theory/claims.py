@@ -21,8 +21,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .metrics import CHANNELS
-from .text import table as aligned
+from ..metrics import CHANNELS
+from ..text import table as aligned
 
 SETTLE_BY = 10.0                          # s
 BAND = (0.05, 0.5, 0.5, 0.5)              # m, deg, deg, deg
@@ -88,9 +88,9 @@ def fractions_table(frame: pd.DataFrame, markdown: bool = False) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """python -m cosim.claims RUNS.csv [--markdown]: the fractions of a finished campaign's table."""
+    """python -m cosim.theory.claims RUNS.csv [--markdown]: the fractions of a finished campaign's table."""
     import argparse
-    parser = argparse.ArgumentParser(prog="python -m cosim.claims", description=main.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m cosim.theory.claims", description=main.__doc__)
     parser.add_argument("runs", help="runs.csv or runs.parquet of a campaign")
     parser.add_argument("--markdown", action="store_true")
     args = parser.parse_args(argv)
