@@ -18,7 +18,9 @@ import pytest
 
 import cosim.campaigns.tasks
 import cosim.interface
-from cosim.campaigns import table, metrics, text, verify
+from cosim import metrics, text
+from cosim.campaigns import table as campaign_table
+from cosim.theory import verify
 from cosim.campaigns.runner import _connect, load_campaign, prepare_output, run_campaign, tasks
 from cosim.campaigns.spec import CampaignError
 from cosim.system import PAPER_MODELS

@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 
 import build
-from cosim import schedule, ssp, verify
+from cosim import schedule
+from cosim.exchange import ssp
+from cosim.theory import verify
 from cosim.errors import ScenarioError
 from cosim.master import Simulator
 from cosim.run import load_scenario

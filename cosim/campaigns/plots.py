@@ -2,7 +2,7 @@
 
 Over the first two grid axes (b2 x b3 in robustness-b): heatmaps of the
 settling time into the band and of the RMS error after `after`, one panel per
-channel, and a map of verdicts (campaign_table.verdicts: holds, not settled,
+channel, and a map of verdicts (campaigns.table.verdicts: holds, not settled,
 Discard, Error); runs that share a cell (other grid axes, random samples) are
 summarised by their median over OK runs, and the verdict map shows the worst
 verdict in the cell with the share of runs that hold. Each colour bar spans
@@ -36,7 +36,7 @@ CELL_FONT, TICK_FONT = 9, 9
 
 
 def outcome_codes(table: pd.DataFrame) -> pd.Series:
-    """0 holds, 1 not settled, 2 Discard, 3 Error (campaign_table.verdicts as numbers)."""
+    """0 holds, 1 not settled, 2 Discard, 3 Error (campaigns.table.verdicts as numbers)."""
     return verdicts(table).map({v: k for k, v in enumerate(VERDICTS)})
 
 
