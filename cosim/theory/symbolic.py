@@ -24,7 +24,7 @@ from .. import interface
 from ..channels import CHANNELS, N_DOF  # noqa: F401  (sym.CHANNELS, sym.N_DOF for theorem.py)
 
 N_SIN = 2  # sinusoids per channel in the plant's smooth disturbance
-MODEL_DESCRIPTIONS = Path(__file__).resolve().parent.parent / "modelDescription"
+MODEL_DESCRIPTIONS = Path(__file__).resolve().parents[2] / "modelDescription"
 
 # Layout of the physical parameter vector p; yaw_uses_l is 1.0 (g_o[4,4] = l/Jz,
 # the seed's reading of Eq. (4)) or 0.0 (1/Jz).
