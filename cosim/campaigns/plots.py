@@ -197,8 +197,9 @@ def outcome_map(campaign: Campaign, table: pd.DataFrame, out_dir: Path) -> Path:
     present = draw_outcome_map(ax, campaign, table, f"{campaign.name}: worst verdict per cell")
     codes = outcome_codes(table)
     _outcome_legend(ax, present, {k: int((codes == k).sum()) for k in present})
-    fig.text(0.01, 0.005, f"holds: {holds_definition(table)}; a cell names the channels not settled",
-             fontsize=9, wrap=True)
+    held = int((codes == 0).sum())
+    ax.set_title(f"{campaign.name}: worst verdict per cell ({held} of {len(table)} runs hold)\n"
+                 f"holds: {holds_definition(table)}; a cell names the channels not settled", fontsize=10, wrap=True)
     fig.tight_layout()
     path = out_dir / "outcome_map.png"
     fig.savefig(path, dpi=100)
