@@ -3,9 +3,9 @@
 What belongs to the process and not to the library: NumPy's OpenBLAS is asked for one thread
 (unless the user chose otherwise) before anything imports it, as no command does linear algebra
 that threads would speed up and its idle threads spin at start-up, on the other core; and the
-objects still alive at the end are frozen out of the garbage collector, whose passes over every
-module's objects were most of the interpreter's teardown (atexit handlers still run, every file
-is still closed as usual).
+interpreter's teardown is skipped once the command is done and no other thread is left (its
+atexit handlers still run, its output is flushed; every file the command writes is closed before
+main() returns): see _leave.
 """
 import os
 import sys
@@ -28,8 +28,32 @@ def command() -> None:
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)
+    _leave(code)
+
+
+def _leave(code: int) -> None:
+    """Exit with `code` without the interpreter's teardown when nothing but this thread is left: stdout
+    and stderr flushed and the atexit handlers run here (the extracted FMUs removed, a library's own
+    clean-up), then os._exit, which skips only the freeing of every module's objects (0.008-0.014 s).
+    With other threads alive (a Dask cluster's, a user's), or a stream that cannot be flushed (a closed
+    pipe), the usual exit: it joins the threads and reports the stream as Python does."""
+    import threading
+    if threading.active_count() == 1:
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+        except (OSError, ValueError):
+            pass
+        else:
+            import atexit
+            atexit._run_exitfuncs()   # what sys.exit would run, in the same order (the last registered first)
+            try:
+                sys.stdout.flush()   # what the handlers printed
+                sys.stderr.flush()
+            finally:
+                os._exit(code)
     import gc
-    gc.freeze()
+    gc.freeze()   # the teardown's garbage-collector passes over every module's objects were most of its time
     sys.exit(code)
 
 

@@ -124,3 +124,40 @@ def test_the_exit_status_of_a_failed_run_survives_the_teardown(tmp_path: Path):
     out = subprocess.run([sys.executable, "-c", PROBE, "run", PAPER, "--out", str(tmp_path), "--quiet",
                           "--set", "plant.m=0"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 2 and "plant.m" in out.stderr and "OPENBLAS_NUM_THREADS" in out.stdout
+
+
+THREADED = """
+import sys, threading, time
+def late():
+    time.sleep(0.5)
+    print("the other thread finished", flush=True)
+threading.Thread(target=late).start()   # alive when the command ends: the exit must wait for it
+sys.argv = ["cosim", *sys.argv[1:]]
+from cosim.__main__ import command
+command()
+"""
+
+
+def test_the_exit_skips_the_teardown_only_when_no_other_thread_is_left(tmp_path: Path):
+    # Alone, the command leaves by os._exit after the atexit handlers (the probe's line above is printed
+    # by one); with a thread still running it leaves as Python does, which waits for that thread.
+    out = subprocess.run([sys.executable, "-c", THREADED, "run", PAPER, "--out", str(tmp_path), "--quiet",
+                          "--no-plots", *SHORT], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.rstrip().endswith("the other thread finished")
+    refused = subprocess.run([sys.executable, "-c", THREADED, "run", PAPER, "--set", "plant.m=0"], cwd=ROOT,
+                             capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 2 and "the other thread finished" in refused.stdout
+
+
+def test_everything_printed_reaches_a_file_or_a_pipe_before_the_fast_exit(tmp_path: Path):
+    # stdout to a file is block-buffered: without the flush before os._exit, the table and the wrote-line
+    # would be lost.
+    log = tmp_path / "out.txt"
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    with log.open("w") as handle:
+        code = subprocess.run([sys.executable, "-m", "cosim", "run", PAPER, "--out", str(tmp_path / "o"), "--quiet",
+                               "--no-plots", *SHORT], cwd=ROOT, stdout=handle, stderr=subprocess.PIPE, text=True,
+                              env=buffered, timeout=300).returncode
+    text = log.read_text()
+    assert code == 0 and "status: OK" in text and text.rstrip().endswith(f"to {tmp_path / 'o'}/")
