@@ -41,9 +41,9 @@ def best(fn, repeat: int) -> float:
 def fmpy_loop(sim: Simulator, scenario: Scenario) -> None:
     """What a user writes first: fmpy's FMU2Slave methods, one call per operation, a list of rows."""
     plant, controller, plant_names, controller_names = paper_loop(sim, scenario)
-    p = FMU2Slave(guid=plant.interface.guid, unzipDirectory=plant.slave.unzipDirectory,
+    p = FMU2Slave(guid=plant.interface.guid, unzipDirectory=plant.unzipdir,
                   modelIdentifier="QuadrotorPlant", instanceName="p2")
-    c = FMU2Slave(guid=controller.interface.guid, unzipDirectory=controller.slave.unzipDirectory,
+    c = FMU2Slave(guid=controller.interface.guid, unzipDirectory=controller.unzipdir,
                   modelIdentifier="RiseController", instanceName="c2")
     vr_p = {n: v.vr for n, v in plant.variables.items()}
     vr_c = {n: v.vr for n, v in controller.variables.items()}

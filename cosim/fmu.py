@@ -1,10 +1,12 @@
 """One FMU, extracted once per process, instantiated once and reused (fmi2Reset).
 
-cosim.interface reads the modelDescription; fmpy extracts the archive and
-instantiates it; this module keeps the instance, the importer's logger (so
-that an FMU's own sentences reach the caller) and the name -> value reference
-maps, and exposes the raw fmi2 functions the stepping loop calls through a
-small declared ctypes wrapper (Fmi2Functions), not through fmpy's internals.
+cosim.interface reads the modelDescription; this module extracts what an
+importer needs from the archive, opens the FMU's shared library and calls its
+fmi2 functions through their declared C signatures (cosim.fmi2_abi): fmi2Instantiate
+with the importer's callbacks and logger (so that an FMU's own sentences reach
+the caller), the life cycle and the raw functions the stepping loops call. An
+FMI 2.0 run does not import fmpy (its import is about 0.025 s on the command's
+path); cosim.fmu3 instantiates FMI 3.0 FMUs through fmpy's FMU3Slave.
 """
 from __future__ import annotations
 
@@ -14,15 +16,13 @@ import functools
 import os
 import shutil
 import tempfile
+import zipfile
 from pathlib import Path
 from typing import Any, Callable
 
-from fmpy import extract
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-from fmpy import calloc, free
-
 from . import interface
+from .fmi2_abi import (CO_SIMULATION_FUNCTIONS, SIGNATURES, fmi2CallbackAllocateMemory, fmi2CallbackFreeMemory,
+                       fmi2CallbackFunctions, fmi2CallbackLogger, fmi2CoSimulation, fmi2Terminated)
 from .interface import Variable
 from .errors import ScenarioError
 from .locate import HOW_TO_BUILD, build_dir
@@ -72,7 +72,16 @@ def _dispatch(env: Any, instance: bytes, status: int, category: bytes, message: 
 
 
 _SINK = _SINK_TYPE(_dispatch)
-_FALLBACK_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
+_FALLBACK_LOGGER = fmi2CallbackLogger(_dispatch)
+
+
+@functools.cache
+def _allocator() -> tuple[Any, Any]:
+    """calloc and free as the process resolves them (an allocator preloaded in the C library's place
+    included), as C function pointers: the FMU calls them without entering Python."""
+    libc = ctypes.CDLL(None)
+    return (fmi2CallbackAllocateMemory(ctypes.cast(libc.calloc, ctypes.c_void_p).value),
+            fmi2CallbackFreeMemory(ctypes.cast(libc.free, ctypes.c_void_p).value))
 
 
 @functools.cache
@@ -107,38 +116,33 @@ def _extracted(path: str, mtime_ns: int) -> str:
     del mtime_ns  # part of the cache key only
     target = tempfile.mkdtemp(prefix=f"{Path(path).stem}-", dir=_extraction_folder())
     wanted = ("resources/", "binaries/")
-    return str(extract(path, target, include=lambda name: name == "modelDescription.xml" or name.startswith(wanted)))
+    with zipfile.ZipFile(path) as archive:
+        names = archive.namelist()
+        for name in names:
+            _check_member(path, name)
+        archive.extractall(target, members=[n for n in names if n == "modelDescription.xml" or n.startswith(wanted)])
+    return target
 
 
-_C = ctypes
-_VR = _C.POINTER(_C.c_uint)
-# The fmi2 functions cosim calls, with their C signatures (fmi2Functions.h): fmi2Component is a pointer,
-# fmi2Boolean an int, fmi2Status an int (0 OK .. 4 Fatal).
-FMI2_SIGNATURES: dict[str, list[Any]] = {
-    "fmi2SetupExperiment": [_C.c_void_p, _C.c_int, _C.c_double, _C.c_double, _C.c_int, _C.c_double],
-    "fmi2EnterInitializationMode": [_C.c_void_p],
-    "fmi2ExitInitializationMode": [_C.c_void_p],
-    "fmi2Terminate": [_C.c_void_p],
-    "fmi2Reset": [_C.c_void_p],
-    "fmi2GetReal": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_double)],
-    "fmi2SetReal": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_double)],
-    "fmi2SetInteger": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_int)],
-    "fmi2SetBoolean": [_C.c_void_p, _VR, _C.c_size_t, _C.POINTER(_C.c_int)],
-    "fmi2DoStep": [_C.c_void_p, _C.c_double, _C.c_double, _C.c_int],
-    "fmi2GetBooleanStatus": [_C.c_void_p, _C.c_int, _C.POINTER(_C.c_int)],
-}
-FMI2_TERMINATED = 3   # fmi2StatusKind fmi2Terminated
+def _check_member(path: str, name: str) -> None:
+    """fmpy.extract's refusals, for every entry of the archive: a backslash, a drive or device letter, a
+    leading slash. zipfile's extractall itself drops the ".." parts of a name (nothing lands outside)."""
+    if "\\" in name:
+        raise ScenarioError(f"{path}: illegal path {name!r} in the archive: every slash must be a forward slash")
+    if ":" in name or name.startswith("/"):
+        raise ScenarioError(f"{path}: illegal path {name!r} in the archive: it must not have a drive or device "
+                            f"letter, or a leading slash")
 
 
 class Fmi2Functions(dict):
-    """The declared fmi2 entry points of one FMU's shared library, by name: status back, no checking."""
+    """The fmi2 entry points of one FMU's shared library that cosim calls, by name, each declared with
+    its C signature (cosim.fmi2_abi); they return what the FMU returns, nothing is checked."""
 
-    def __init__(self, library_path: str):
+    def __init__(self, library: ctypes.CDLL):
         super().__init__()
-        library = ctypes.CDLL(library_path)   # the handle fmpy opened: dlopen returns the same library
-        for name, argtypes in FMI2_SIGNATURES.items():
+        for name, (restype, argtypes) in SIGNATURES.items():
             function = getattr(library, name)
-            function.argtypes, function.restype = argtypes, ctypes.c_int
+            function.argtypes, function.restype = argtypes, restype
             self[name] = function
 
 
@@ -162,14 +166,37 @@ def shared_library(path: Path, unzipdir: str, platform: str, identifier: str) ->
     return library
 
 
+def open_library(path: Path, unzipdir: str, library_path: str) -> ctypes.CDLL:
+    """The FMU's shared library, opened once per process (dlopen gives every instance of the same file
+    the same one) with every function of the FMI 2.0 Co-Simulation interface; a binary that does not
+    load or lacks one is refused naming the file."""
+    shown = os.path.relpath(library_path, unzipdir)   # binaries/PLATFORM/IDENTIFIER.so
+    try:
+        library = ctypes.CDLL(library_path)
+    except OSError as error:
+        reason = str(error).removeprefix(f"{library_path}: ")
+        raise ScenarioError(f"{path}: {shown} does not load: {reason}") from None
+    missing = [name for name in CO_SIMULATION_FUNCTIONS if not hasattr(library, name)]
+    if missing:
+        named = ", ".join(missing[:3]) + (f" and {len(missing) - 3} other fmi2 functions" if len(missing) > 3 else "")
+        raise ScenarioError(f"{path}: {shown} does not export {named}, which every FMI 2.0 Co-Simulation "
+                            f"FMU does")
+    return library
+
+
+def refused(fmu: Any, function: str) -> ScenarioError:
+    """An instantiation the FMU refused, naming the file and carrying its own sentences (a GUID of
+    another binary, ...)."""
+    said = " ".join(fmu.take_messages()) or "(the FMU logged no message)"
+    return ScenarioError(f"{fmu.path}: {function} failed: {said}")
+
+
 def instantiate(fmu: Any, function: str, call: Callable[[], Any]) -> None:
-    """call() instantiates; a refusal (fmpy raises a bare Exception) is refused naming the file and
-    carrying the FMU's own sentences (a GUID of another binary, ...)."""
+    """call() instantiates through fmpy (cosim.fmu3), which raises a bare Exception on a refusal."""
     try:
         call()
     except Exception:   # noqa: BLE001 - fmpy's "Failed to instantiate model"
-        said = " ".join(fmu.take_messages()) or "(the FMU logged no message)"
-        raise ScenarioError(f"{fmu.path}: {function} failed: {said}") from None
+        raise refused(fmu, function) from None
 
 
 class FMU:
@@ -183,31 +210,40 @@ class FMU:
         self.name = instance_name
         self.interface = interface.read(self.path)
         self.variables: dict[str, Variable] = self.interface.variables
-        unzipdir = _extracted(str(self.path.resolve()), os.stat(self.path).st_mtime_ns)
+        self.unzipdir = _extracted(str(self.path.resolve()), os.stat(self.path).st_mtime_ns)
         self.messages: list[str] = []
-        self._callbacks = self._make_callbacks()
         identifier = self.interface.model_identifier
-        self.library_path = shared_library(self.path, unzipdir, "linux64", identifier)
-        self.slave = FMU2Slave(guid=self.interface.guid, unzipDirectory=unzipdir, modelIdentifier=identifier,
-                               instanceName=instance_name)
-        instantiate(self, "fmi2Instantiate", lambda: self.slave.instantiate(callbacks=self._callbacks))
-        self.component = self.slave.component
-        self.raw = Fmi2Functions(self.library_path)
+        self.library_path = shared_library(self.path, self.unzipdir, PLATFORM, identifier)
+        self.raw = Fmi2Functions(open_library(self.path, self.unzipdir, self.library_path))
+        self._callbacks = self._make_callbacks()
+        self.component = self._instantiate()
+
+    def _instantiate(self) -> int:
+        """fmi2Instantiate as fmpy's FMU2Slave.instantiate called it for cosim: the resources folder's
+        file URI (pathlib's as_uri, as fmpy builds it), visible and loggingOn false."""
+        resources = Path(self.unzipdir, "resources").as_uri()
+        component = self.raw["fmi2Instantiate"](self.name.encode("utf-8"), fmi2CoSimulation,
+                                                self.interface.guid.encode("utf-8"), resources.encode("utf-8"),
+                                                ctypes.byref(self._callbacks), 0, 0)
+        if component is None:
+            error = refused(self, "fmi2Instantiate")
+            _LOG_SINKS.pop(self._sink_key, None)
+            raise error
+        return component
 
     # ---- logging
 
     def _make_callbacks(self) -> fmi2CallbackFunctions:
         callbacks = fmi2CallbackFunctions()
-        callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        callbacks.allocateMemory, callbacks.freeMemory = _allocator()
         self._log_env = _LogEnvironment(_SINK)
         self._sink_key = ctypes.addressof(self._log_env)
         _LOG_SINKS[self._sink_key] = self.messages
         callbacks.componentEnvironment = self._sink_key
         native = _native_logger()
         if native is not None:
-            callbacks.logger = ctypes.cast(native, fmi2CallbackLoggerTYPE)
-        else:
+            callbacks.logger = ctypes.cast(native, fmi2CallbackLogger)
+        else:   # the one path of an FMI 2.0 run that imports fmpy: its C proxy formats the variadic message
             from fmpy.logging import addLoggerProxy
             callbacks.logger = _FALLBACK_LOGGER
             addLoggerProxy(ctypes.byref(callbacks))
@@ -243,7 +279,7 @@ class FMU:
     def terminated(self) -> bool:
         """fmi2GetBooleanStatus(fmi2Terminated): the FMU says it cannot go on (e.g. the plant past Assumption 1)."""
         value = ctypes.c_int(0)
-        status = self.raw["fmi2GetBooleanStatus"](self.component, FMI2_TERMINATED, ctypes.byref(value))
+        status = self.raw["fmi2GetBooleanStatus"](self.component, fmi2Terminated, ctypes.byref(value))
         return status <= WARNING and bool(value.value)
 
     # ---- what the stepping loops call (master.Loop): the same roles in both versions
@@ -274,8 +310,10 @@ class FMU:
         return self.raw["fmi2Terminate"](self.component)
 
     def free(self) -> None:
+        """fmi2FreeInstance. The library stays loaded for the process, as it did on fmpy (whose dlclose
+        dropped one of two references): other instances of the same file share it."""
         if self.component is not None:
-            self.slave.freeInstance()
+            self.raw["fmi2FreeInstance"](self.component)
             self.component = None
             _LOG_SINKS.pop(self._sink_key, None)
 

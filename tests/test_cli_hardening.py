@@ -312,6 +312,52 @@ def test_a_user_fmu_that_fmi2instantiate_refuses_carries_the_fmus_sentence(tmp_p
     assert_clean(out, 2, "WrongBin.fmu: fmi2Instantiate failed", "Argument fmuGUID", "does not match")
 
 
+def test_a_user_fmu_whose_binary_is_not_an_fmi2_co_simulation_binary_is_refused(tmp_path: Path):
+    """cosim opens the binary itself (no fmpy on an FMI 2.0 run): an FMI 3.0 build's binary in an FMI 2.0
+    FMU exports no fmi2 function; fmpy's FMU2Slave refused it too, but as a bug in cosim."""
+    import zipfile
+    from cosim.fmu import DEFAULT_FMU_DIR
+    with zipfile.ZipFile(DEFAULT_FMU_DIR / "fmi3" / "RiseController.fmu") as fmi3:
+        binary = fmi3.read("binaries/x86_64-linux/RiseController.so")
+    fmu = own_fmu(tmp_path, "Fmi3Bin.fmu", keep=lambda entry: not entry.startswith("binaries/linux64/"),
+                  extra={"binaries/linux64/RiseController.so": binary})
+    out = cosim("run", str(own_scenario(tmp_path, fmu)), "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "Fmi3Bin.fmu: binaries/linux64/RiseController.so does not export fmi2GetTypesPlatform,",
+                 "and 31 other fmi2 functions, which every FMI 2.0 Co-Simulation FMU does")
+
+
+def test_a_user_fmu_whose_binary_does_not_load_is_refused_with_the_loaders_reason(tmp_path: Path):
+    fmu = own_fmu(tmp_path, "Junk.fmu", keep=lambda entry: not entry.startswith("binaries/linux64/"),
+                  extra={"binaries/linux64/RiseController.so": b"not a shared library"})
+    out = cosim("run", str(own_scenario(tmp_path, fmu)), "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "Junk.fmu: binaries/linux64/RiseController.so does not load:", "file too short")
+
+
+@pytest.mark.parametrize("entry,words", [
+    ("resources\\..\\..\\escaped.txt", "every slash must be a forward slash"),
+    ("/tmp/escaped.txt", "must not have a drive or device letter, or a leading slash"),
+    ("C:/escaped.txt", "must not have a drive or device letter, or a leading slash"),
+])
+def test_a_user_fmu_with_an_unsafe_entry_name_is_refused_before_anything_is_extracted(tmp_path: Path, entry: str,
+                                                                                     words: str):
+    """fmpy.extract's refusals, kept by cosim's own extraction (every entry checked, extracted or not)."""
+    fmu = own_fmu(tmp_path, "Unsafe.fmu", extra={entry: b"x"})
+    out = cosim("run", str(own_scenario(tmp_path, fmu)), "--out", str(tmp_path / "o"))
+    assert_clean(out, 2, "Unsafe.fmu: illegal path", repr(entry), words)
+
+
+def test_a_user_fmu_with_dot_dot_in_an_entry_extracts_inside_its_folder(tmp_path: Path):
+    """zipfile drops the ".." parts of a name: the entry lands in the extraction folder (TMPDIR/cosim-fmus-*/
+    Dots-*/, removed at exit), not two levels up in TMPDIR, and the run runs."""
+    fmu = own_fmu(tmp_path, "Dots.fmu", extra={"resources/../../../escaped-dots.txt": b"x"})
+    (tmp_path / "tmp").mkdir()
+    out = subprocess.run([PYTHON, "-m", "cosim", "run", str(own_scenario(tmp_path, fmu)), "--out", str(tmp_path / "o"),
+                          "--quiet", "--no-plots"], cwd=ROOT, capture_output=True, text=True,
+                         env={**os.environ, "TMPDIR": str(tmp_path / "tmp")})
+    assert_clean(out, 0)
+    assert not list(tmp_path.rglob("escaped-dots.txt")) and not list((tmp_path / "tmp").iterdir())
+
+
 def test_an_ssp_value_that_is_not_a_number_names_file_component_and_parameter(tmp_path: Path):
     import re
     import zipfile

@@ -89,3 +89,28 @@ def test_a_missing_native_loop_is_one_warning_line_naming_the_path(tmp_path):
     chosen = subprocess.run([sys.executable, "-c", "from cosim.master import Simulator\nSimulator(native=False).close()"],
                             env=env, capture_output=True, text=True)
     assert chosen.returncode == 0 and chosen.stderr == ""
+
+
+def test_without_the_library_an_fmus_own_sentence_still_reaches_the_user(tmp_path):
+    """The logger's fall-back (fmpy's formatting proxy, when libcosimloop.so is not built): the FMU's refusal
+    of fmi2Instantiate (another model's binary, so another GUID) is carried in the one line of the error."""
+    import subprocess
+    import sys
+    import zipfile
+    from cosim_support import ROOT
+    env = _without_the_loop(tmp_path)
+    fmus = ROOT / "build" / "fmus"
+    with zipfile.ZipFile(fmus / "RiseController.fmu") as source, zipfile.ZipFile(tmp_path / "Wrong.fmu", "w") as out:
+        for entry in source.infolist():
+            if not entry.filename.startswith("binaries/linux64/"):
+                out.writestr(entry, source.read(entry))
+        with zipfile.ZipFile(fmus / "QuadrotorPlant.fmu") as plant:
+            out.writestr("binaries/linux64/RiseController.so", plant.read("binaries/linux64/QuadrotorPlant.so"))
+    scenario_file = tmp_path / "wrong.toml"
+    scenario_file.write_text('[simulation]\nstop_time = 0.1\n[metrics]\nafter = 0.05\n'
+                             '[system]\ncomponents = { controller = "Wrong.fmu" }\n')
+    out = subprocess.run([sys.executable, "-m", "cosim", "run", str(scenario_file), "--quiet", "--no-plots",
+                          "--out", str(tmp_path / "o")], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert out.returncode == 2, out.stderr
+    error = out.stderr.splitlines()[-1]
+    assert "Wrong.fmu: fmi2Instantiate failed" in error and "does not match" in error, out.stderr

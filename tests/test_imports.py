@@ -2,7 +2,8 @@
 matplotlib, CasADi or Dask (nor fmpy and NumPy for --help, nor multiprocessing,
 which only a campaign's workers need, nor logging), and a run pulls in no
 matplotlib, with or without its figures (cosim/render/ draws them on Pillow),
-nor multiprocessing; nor does compare. Each check runs in a fresh interpreter
+nor multiprocessing, nor fmpy (cosim/fmu.py instantiates FMI 2.0 FMUs through
+their C API); nor does compare. Each check runs in a fresh interpreter
 and reads its sys.modules."""
 from __future__ import annotations
 
@@ -43,7 +44,7 @@ def test_run_without_plots_pulls_in_no_matplotlib(tmp_path: Path) -> None:
     argv = ["run", "scenarios/paper.toml", "--out", str(tmp_path), "--no-plots", "--quiet",
             "--set", "simulation.stop_time=0.1", "--set", "metrics.after=0.05"]
     loaded = loaded_after(f"import cosim.cli\nassert cosim.cli.main({json.dumps(argv)}) == 0")
-    assert not loaded & {"multiprocessing", *HEAVY}, sorted(loaded & {"multiprocessing", *HEAVY})
+    assert not loaded & {"multiprocessing", "fmpy", *HEAVY}, sorted(loaded & {"multiprocessing", "fmpy", *HEAVY})
     assert (tmp_path / "metrics.json").is_file()
 
 
@@ -52,7 +53,7 @@ def test_run_with_plots_pulls_in_no_matplotlib(tmp_path: Path) -> None:
     argv = ["run", "scenarios/rotor-loss.toml", "--out", str(tmp_path), "--quiet",
             "--set", "simulation.stop_time=0.1", "--set", "metrics.after=0.05"]
     loaded = loaded_after(f"import cosim.cli\nassert cosim.cli.main({json.dumps(argv)}) == 0")
-    assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
+    assert not loaded & {"fmpy", *HEAVY}, sorted(loaded & {"fmpy", *HEAVY})
     assert "PIL" in loaded
     assert {p.name for p in tmp_path.glob("*.png")} == {"errors.png", "inputs.png", "rotors.png"}
 
