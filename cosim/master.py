@@ -18,17 +18,21 @@ turns it into the calls of each exchange), and so does its FMI 3.0 build
 Each Simulator extracts its FMUs once and reuses their instances across runs
 (fmi2Reset). Every status is checked; a Discard or an Error ends the run with
 the FMU's own message, and the rows computed so far are kept.
+
+Up to the C loop's first step nothing here needs NumPy (its import is a sixth of a
+run's time besides the stepping): the row, the gather indices and the record are
+ctypes and mmap memory, which NumPy views without a copy once the FMUs have stepped,
+while cosim.run imports it in a thread meanwhile. The Python loop uses NumPy throughout.
 """
 from __future__ import annotations
 
 import ctypes
 import functools
+import mmap
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
-
-import numpy as np
+from typing import TYPE_CHECKING, Any, Callable
 
 from . import interrupt, phases, schedule, versions
 from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, open_fmu
@@ -36,6 +40,9 @@ from .locate import HOW_TO_BUILD
 from .errors import PartialArray
 from .scenario import Scenario, ScenarioError
 from .system import System, paper_system
+
+if TYPE_CHECKING:
+    import numpy as np
 
 ProgressCallback = Callable[[int, int], None]
 CHUNK = 4000   # steps per call into the native loop, between progress updates
@@ -128,7 +135,30 @@ class _Call:
     vr: ctypes.Array
     nvr: int                        # value references in vr (FMI 3.0: one per array)
     values: ctypes.Array            # a get's target (a view into the row), a set's values (a view or a staging)
-    sources: np.ndarray | None      # a set's indices into the row, when they are not one run of it
+    sources: ctypes.Array | None    # a set's indices into the row (size_t), when they are not one run of it
+
+
+class _Record:
+    """The rows a run records, time first: an anonymous private mapping (the kernel's zero pages, so
+    nothing is filled twice: ctypes' own zero-filled arrays took 14 ms for the paper's 27 MB, np.empty's
+    lazily mapped memory nothing), written by the C loop through its address, viewed by NumPy afterwards
+    without a copy."""
+
+    def __init__(self, rows: int, width: int):
+        self.rows, self.width = rows, width
+        size = max(rows * width, 1) * ctypes.sizeof(ctypes.c_double)
+        private = {"flags": mmap.MAP_PRIVATE} if hasattr(mmap, "MAP_PRIVATE") else {}   # as malloc's memory:
+        self._memory = mmap.mmap(-1, size, **private)                                  # not shared with a child
+        self._first = ctypes.c_double.from_buffer(self._memory)   # the C loop's pointer into the mapping
+
+    def pointer(self) -> Any:
+        return ctypes.pointer(self._first)
+
+    def array(self) -> np.ndarray:
+        """rows x width float64, C-contiguous, over the mapping (which it keeps alive)."""
+        import numpy as np
+        return np.frombuffer(self._memory, dtype=np.float64, count=self.rows * self.width).reshape(
+            self.rows, self.width)
 
 
 class Loop:
@@ -140,7 +170,6 @@ class Loop:
         self.layout = lay = schedule.layout(system)
         self.columns = lay.columns()
         self.row = (ctypes.c_double * max(lay.width, 1))()
-        self.view = np.ctypeslib.as_array(self.row)[:lay.width]
         self.initial = [self._call(op) for op in schedule.initial_exchange(system, order, lay)]
         self.calls: dict[bool, list[_Call]] = {}
         for jacobi in (False, True):
@@ -158,15 +187,23 @@ class Loop:
         first = op.sources[0]
         if op.sources == tuple(range(first, first + n)):   # one run of the row: set straight from it
             return _Call(True, op.component, vr, nvr, self._view(first, n), None)
-        return _Call(True, op.component, vr, nvr, (ctypes.c_double * n)(), np.array(op.sources, dtype=np.uintp))
+        return _Call(True, op.component, vr, nvr, (ctypes.c_double * n)(), (ctypes.c_size_t * n)(*op.sources))
+
+    @property
+    def view(self) -> np.ndarray:
+        """The row as NumPy sees it (the Python loop's)."""
+        import numpy as np
+        return np.ctypeslib.as_array(self.row)[:self.layout.width]
 
     def exchange_initial(self) -> None:
         """In initialization mode: the gauss-seidel sweep of schedule.initial_exchange, statuses checked."""
+        row = self.row
         for call in self.initial:
             fmu = self.fmus[call.component]
             if call.is_set:
-                if call.sources is not None:
-                    np.take(self.view, call.sources, out=np.ctypeslib.as_array(call.values))
+                if call.sources is not None:   # gathered as the C loop gathers them
+                    for j, source in enumerate(call.sources):
+                        call.values[j] = row[source]
                 fmu.set_reals(call.vr, call.nvr, call.values, len(call.values))
             else:
                 fmu.get_reals(call.vr, call.nvr, call.values, len(call.values))
@@ -178,7 +215,7 @@ class Loop:
         self._operations = (_Operation * max(len(calls), 1))(*[
             _Operation(int(c.is_set), c.component, len(c.values), _address(c.vr),
                        0 if c.is_set else (_address(c.values) - _address(self.row)) // ctypes.sizeof(ctypes.c_double),
-                       0 if c.sources is None else c.sources.ctypes.data, _address(c.values) if c.is_set else 0,
+                       0 if c.sources is None else _address(c.sources), _address(c.values) if c.is_set else 0,
                        c.nvr)
             for c in calls])
         self._spec = _LoopSpec(len(self.fmus), self._components, len(calls), self._operations,
@@ -191,12 +228,12 @@ class Loop:
         fmu = self.fmus[who - 2]
         return fmu.name, "fmi3DoStep" if fmu.fmi3 else "fmi2DoStep"
 
-    def run_native(self, native, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
+    def run_native(self, native, t0: float, h: float, n: int, jacobi: bool, record: _Record,
                    progress: ProgressCallback | None) -> tuple[int, int, str, str]:
         """The same calls as run(), made by the C loop; bit-identical results."""
-        assert record.flags.c_contiguous and record.dtype == np.float64
+        assert record.rows == n + 1 and record.width == len(self.columns)
         spec, status, who = self.spec(jacobi), ctypes.c_int(0), ctypes.c_int(0)
-        data = record.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        data = record.pointer()
         rows = 0
         for begin in range(0, n + 1, CHUNK):
             rows = native(ctypes.byref(spec), t0, h, n, begin, min(begin + CHUNK, n + 1),
@@ -212,15 +249,18 @@ class Loop:
             return rows, 0, "", ""
         return (rows, status.value, *self._who(who.value))
 
-    def run(self, t0: float, h: float, n: int, jacobi: bool, record: np.ndarray,
+    def run(self, t0: float, h: float, n: int, jacobi: bool, record: _Record,
             progress: ProgressCallback | None) -> tuple[int, int, str, str]:
         """The reference path in Python: rows 0..k of record filled; returns
         (rows, status, failing instance, function)."""
+        import numpy as np
+        record = record.array()
         instances = [f.component for f in self.fmus]
         functions = [f.python_calls() for f in self.fmus]     # (get, set) as f(instance, vr, nvr, values, n)
         view = self.view
         calls = [(instances[c.component], functions[c.component][c.is_set], c.vr, c.nvr, len(c.values),
-                  c.values, c.sources, None if c.sources is None else np.ctypeslib.as_array(c.values))
+                  c.values, None if c.sources is None else np.ctypeslib.as_array(c.sources).astype(np.intp),
+                  None if c.sources is None else np.ctypeslib.as_array(c.values))
                  for c in self.calls[jacobi]]
         for k in range(n + 1):
             t = t0 + k * h
@@ -333,7 +373,7 @@ class Simulator:
             stepping()
         fmus = dict(zip(scenario.system.components, loop.fmus))
         n = scenario.steps
-        record = np.empty((n + 1, len(loop.columns)))
+        record = _Record(n + 1, len(loop.columns))
         args = (scenario.start_time, scenario.step, n, scenario.coupling == "jacobi", record, progress)
         with phases.span("stepping"):
             if self.native is not None:
@@ -350,7 +390,7 @@ class Simulator:
             ended = fmu.terminate()
             if ended > 1 and not status:   # a run that ended well must also terminate well
                 status, message = ended, " ".join(fmu.take_messages()) or f"{fmu.name}: Terminate failed"
-        data = record[:rows]
+        data = record.array()[:rows]   # NumPy from here: cosim.run imported it while the FMUs stepped
         end_time = float(data[-1, 0]) if rows else scenario.start_time
         parameters = {name: fmu.parameter_values(scenario.parameters(name)) for name, fmu in fmus.items()}
         name = "OK" if not status else STATUS_NAMES[status]
