@@ -71,3 +71,17 @@ def test_lazy_package_names_resolve() -> None:
     import cosim
     assert cosim.Simulator.__name__ == "Simulator" and callable(cosim.compute_metrics)
     assert set(cosim.__all__) >= {"run_scenario", "Scenario", "read_trajectory"}
+
+
+def test_the_fmus_step_before_numpy_is_needed() -> None:
+    # Up to the first step (load, check, extract, instantiate, initialise) a run of the paper needs
+    # neither NumPy nor fmpy: cosim.run imports NumPy in a thread while the C loop steps (cosim/master.py).
+    ensure_fmus()
+    code = ("import sys\nfrom cosim.run import load_scenario\nfrom cosim.master import Simulator\n"
+            "seen = []\nscenario = load_scenario('scenarios/paper.toml', ['simulation.stop_time=0.1'])\n"
+            "with Simulator() as sim:\n"
+            "    result = sim.run(scenario, stepping=lambda: seen.append(sorted(\n"
+            "        {m.split('.')[0] for m in sys.modules} & {'numpy', 'fmpy', 'attrs'})))\n"
+            "print(seen[0], result.status, len(result.data), type(result.data).__module__)\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["[]", "OK", "101", "numpy"], out.stdout   # and the record is NumPy's afterwards
