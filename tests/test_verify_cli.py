@@ -9,12 +9,14 @@ import sys
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import build
+from cosim.master import Simulator
 from cosim.run import load_scenario
 from cosim.system import System, paper_system
-from cosim.theory import loop, verify as verify_module
+from cosim.theory import disturbance, loop, verify as verify_module
 from cosim_support import ROOT, SCENARIOS, ensure_fmus
 
 
@@ -137,19 +139,70 @@ def test_a_run_that_leaves_assumption_1_fails_the_verdict(tmp_path: Path):
 
 
 @pytest.mark.parametrize("override,sentence", [
-    ("plant.gust_step_amp[2]=1.0", "step gusts"),
-    ("plant.gust_cos_amp[2]=1.0", "1-cos gusts"),
     ("plant.sigma_x[2]=0.001", "sensor noise"),
     ("controller.limit_u=true", "input limits"),
 ])
 def test_additions_beyond_the_paper_are_outside_the_theorem(tmp_path: Path, override, sentence):
     args = ["--set", "simulation.stop_time=2.0", "--set", override]
-    if "gust" in override:
-        args += ["--set", "plant.gust_step_start[2]=1.0", "--set", "plant.gust_step_duration[2]=0.5",
-                 "--set", "plant.gust_cos_start[2]=1.0", "--set", "plant.gust_cos_duration[2]=0.5"]
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), *args, "--out", str(tmp_path))
     assert out.returncode == 1, out.stdout + out.stderr
     assert f"outside the theorem's model: {sentence}" in out.stdout
+
+
+def _condition(stdout: str, name: str) -> str:
+    """The table's line of one condition, without its indentation."""
+    return next(line.strip() for line in stdout.splitlines() if line.split()[:len(name.split())] == name.split())
+
+
+def test_a_step_gust_fails_assumption_2_in_the_table_and_in_verify_json(tmp_path: Path):
+    """Review finding 19: the table said 'Assumption 2 holds: d is a sum of sinusoids' and, below it, that the
+    step gust puts the run outside the model. Assumption 2 and the bounds read one list of d's terms now."""
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "plant.gust_step_start[2]=20",
+                 "--set", "plant.gust_step_duration[2]=1", "--set", "plant.gust_step_amp[2]=2", "--out", str(tmp_path))
+    assert out.returncode == 1, out.stdout + out.stderr
+    effect = "a step gust makes d(t) jump at its start and end, so its derivative is unbounded"
+    assert _condition(out.stdout, "Assumption 2") == f"Assumption 2      FAILS: phi: {effect}"
+    assert "sum of sinusoids" not in out.stdout and "outside the theorem's model" not in out.stdout
+    assert f"verdict: FAILS: (19) (per-channel) does not hold in phi. Assumption 2: phi: {effect} [" in out.stdout
+    report = json.loads((tmp_path / "verify.json").read_text())
+    [a2] = [c for c in report["conditions"] if c["name"] == "Assumption 2"]
+    assert a2["status"] == "fails" and a2["detail"] == f"phi: {effect}" and a2["decides"]
+    assert f"Assumption 2: phi: {effect}" in report["failures"] and report["outside_the_model"] == []
+    assert [(d["name"], d["channels"], d["assumption_2"]) for d in report["disturbance"]] == [("step gusts", ["phi"], False)]
+    # the gust's channel has no bound (it does not exist); the others keep theirs, and (19) holds there
+    assert [b["zeta_Nd"] is None for b in report["bounds"]] == [False, True, False, False]
+    assert report["bounds"][1]["reason"].startswith(f"no bound exists: {effect}")
+    assert [c["holds"] for c in report["beta"]] == [True, False, True, True]
+
+
+def test_a_1_cos_gust_keeps_assumption_2_and_leaves_19_unestablished(tmp_path: Path):
+    """A 1-cos gust keeps d, d_dot, d_ddot bounded (Assumption 2 holds, and the table says why), but the
+    bounds of (15) are over the sinusoids only: (19) cannot be established in its channel, exit 1."""
+    out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "simulation.stop_time=2",
+                 "--set", "plant.gust_cos_start[3]=1", "--set", "plant.gust_cos_duration[3]=0.5",
+                 "--set", "plant.gust_cos_amp[3]=1", "--out", str(tmp_path))
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert _condition(out.stdout, "Assumption 2") == (
+        "Assumption 2      holds: d is a sum of sinusoids plus 1-cos gusts in theta: bounded, with bounded "
+        "derivatives; a 1-cos gust keeps d, d_dot and d_ddot bounded: only d_ddot jumps, at its start and end")
+    report = json.loads((tmp_path / "verify.json").read_text())
+    assert [c["holds"] for c in report["beta"]] == [True, True, False, True]
+    assert report["beta"][2]["reason"] == (
+        "cannot be established: not computed: zeta_Nd and zeta_Nddot are bounded over the sum of sinusoids only, "
+        "without the 1-cos gusts (Assumption 2 holds with them), so (19) is not established with them")
+
+
+def test_a_gust_is_on_for_verify_exactly_when_it_is_on_in_the_plant():
+    """cosim.theory.disturbance reads a gust as the plant's model.c does: an amplitude over a positive duration.
+    A step gust of zero duration leaves the plant's run bit for bit as it is, and verify sees no gust."""
+    base = ["simulation.stop_time=1.5", "plant.gust_step_start[2]=0.5", "plant.gust_step_amp[2]=2"]
+    with Simulator() as sim:
+        runs = {d: sim.run(load_scenario(SCENARIOS / "smooth-disturbance.toml", base + [f"plant.gust_step_duration[2]={d}"]))
+                for d in (0, 0.5)}
+        plain = sim.run(load_scenario(SCENARIOS / "smooth-disturbance.toml", ["simulation.stop_time=1.5"]))
+    assert np.array_equal(runs[0].data, plain.data) and not np.array_equal(runs[0.5].data, plain.data)
+    assert disturbance.terms(runs[0].parameters["plant"]) == []
+    assert [t.channels for t in disturbance.terms(runs[0.5].parameters["plant"])] == [("phi",)]
 
 
 def test_beta_sweep_says_when_its_reference_is_below_19(tmp_path: Path):

@@ -50,7 +50,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from cosim.theory import interval
+from cosim.theory import disturbance, interval
 from cosim.theory import symbolic as sym
 
 Values = Mapping[str, object]
@@ -61,8 +61,6 @@ SAMPLES_PER_PERIOD = 200
 READING_CHANNEL, READING_EUCLIDEAN = "per-channel", "euclidean"
 READINGS = (READING_CHANNEL, READING_EUCLIDEAN)
 EUCLIDEAN = "|.|_2"
-NO_NOISE_BOUND = ("no bound exists: Gaussian noise (sigma_d > 0) is a held random sample, so d(t) is not "
-                  "differentiable and its derivative is unbounded; Assumption 2 fails and (15) has no zeta")
 HOLDS, FAILS, NOT_CHECKED = "holds", "fails", "not checked"
 ON_RUN_ONLY = "holds on [0, T] only; fails as t -> infinity"
 
@@ -172,6 +170,7 @@ class Report:
     beta: list[BetaCheck]
     euclidean_bound: ChannelBound
     euclidean: BetaCheck
+    disturbance: list[disturbance.Term]     # the terms of d(t) beyond the sinusoids: Assumption 2 reads them
     reading: str = READING_CHANNEL
     assumptions: list[AssumptionCheck] = field(default_factory=list)
     horizon: float = 0.0
@@ -201,7 +200,7 @@ class Report:
                 "conditions": [c.to_dict() for c in self.conditions],
                 "epsilon": self.epsilon.to_dict(), "bounds": [c.to_dict() for c in self.bounds],
                 "beta": [c.to_dict() for c in self.beta], "euclidean_bound": self.euclidean_bound.to_dict(),
-                "euclidean": self.euclidean.to_dict(),
+                "euclidean": self.euclidean.to_dict(), "disturbance": [d.to_dict() for d in self.disturbance],
                 "assumptions": [a.to_dict() for a in self.assumptions]}
 
 
@@ -392,16 +391,12 @@ def sup_bound(signal: Signal, args: list[np.ndarray], t: np.ndarray, first: NdEn
     return Sup(lower, upper if upper == 0 else float(np.nextafter(upper, math.inf)))
 
 
-def noisy_channels(plant: Values) -> list[bool]:
-    """Which channels carry Gaussian noise (sigma_d > 0)."""
-    return [s > 0 for s in sym.channel_vector(plant, "sigma_d", "QuadrotorPlant")]
-
-
 @dataclass(frozen=True)
 class NdBounds:
     channels: list[ChannelBound]
     euclidean: ChannelBound
     window: float
+    disturbance: list[disturbance.Term]     # what kept a channel's bound from a number
 
 
 def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
@@ -412,24 +407,27 @@ def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
     With periodic terms a window of two slowest periods covers all t >= 0 when
     the periods are commensurate; when they are not, the sup over all t >= 0 is
     approached, not attained, and the bounds hold for every t in the window.
-    Channels with Gaussian noise get no number: the bound does not exist.
+    A channel with a term of d(t) other than the sinusoids (cosim.theory.disturbance: noise, gusts)
+    gets no number, with the reason: no bound exists, or this one is not computed.
     """
     window = bound_window(plant, controller, horizon) if grid is None else float(grid[-1] - grid[0])
+    terms = disturbance.terms(plant)
     if _reference_from_inputs(controller):
         reason = "the reference comes from the controller's inputs (reference = 1): its derivatives are unknown here"
         return NdBounds([ChannelBound(c, None, None, reason) for c in sym.CHANNELS],
-                        ChannelBound(EUCLIDEAN, None, None, reason), window)
+                        ChannelBound(EUCLIDEAN, None, None, reason), window, terms)
     t = time_grid(controller, plant, window) if grid is None else np.asarray(grid, dtype=float)
     args = _arguments(plant, controller)
-    noisy = noisy_channels(plant)
+    reasons = disturbance.channel_reasons(terms)
     first = enclose_nd(args, t[:-1], t[1:])
     sup = lambda signal: sup_bound(signal, args, t, first)   # noqa: E731
-    out = [ChannelBound(c, None, None, NO_NOISE_BOUND) if noisy[i] else
+    out = [ChannelBound(c, None, None, reasons[i]) if reasons[i] else
            ChannelBound(c, sup(channel_signal(0, i)), sup(channel_signal(1, i))) for i, c in enumerate(sym.CHANNELS)]
-    if any(noisy):
-        return NdBounds(out, ChannelBound(EUCLIDEAN, None, None, NO_NOISE_BOUND), window)
+    if any(reasons):
+        euclid_reason = "; ".join(dict.fromkeys(r for r in reasons if r))
+        return NdBounds(out, ChannelBound(EUCLIDEAN, None, None, euclid_reason), window, terms)
     euclid = ChannelBound(EUCLIDEAN, sup(euclidean_signal(0)), sup(euclidean_signal(1)))
-    return NdBounds(out, euclid, window)
+    return NdBounds(out, euclid, window, terms)
 
 
 def _reference_from_inputs(controller: Values) -> bool:
@@ -551,9 +549,8 @@ def conditions(report: Report) -> list[Condition]:
     """Theorem 1's hypotheses, each as the verdict may state it: checked (holds / fails / holds on
     the run only) or not checked. The (19) reading not chosen is listed with decides = False."""
     out = [_assumption(a) for a in report.assumptions if a.name == "Assumption 1"]
-    noisy = any(b.reason == NO_NOISE_BOUND for b in report.bounds)
-    out.append(Condition("Assumption 2", _status(not noisy),
-                         NO_NOISE_BOUND if noisy else "d is a sum of sinusoids: bounded, with bounded derivatives"))
+    holds, detail = disturbance.assumption_2(report.disturbance)
+    out.append(Condition("Assumption 2", _status(holds), detail))
     out += [_assumption(a) for a in report.assumptions if a.name == "Assumption 3"]
     e = report.epsilon
     out.append(Condition("Assumption 4", _status(e.proof_holds),
@@ -602,5 +599,5 @@ def verify(plant: Values, controller: Values, horizon: float = 40.0,
     assumptions = check_assumptions(t, x, controller, x_d, x_d_dot) if t is not None and x is not None else []
     note = (f"zeta values are [sampled max, guaranteed upper bound] over [0, {nd.window:g} s] on a grid of at least "
             f"{SAMPLES_PER_PERIOD} points per period; (19) is decided with the upper bounds.")
-    return Report(epsilon, nd.channels, checks, nd.euclidean, euclid, reading, assumptions, float(horizon),
-                  nd.window, note)
+    return Report(epsilon, nd.channels, checks, nd.euclidean, euclid, nd.disturbance, reading, assumptions,
+                  float(horizon), nd.window, note)

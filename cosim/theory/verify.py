@@ -94,17 +94,15 @@ def plant_left_the_model(result: RunResult) -> bool:
 
 
 def outside_the_model(parameters: dict[str, dict]) -> list[str]:
-    """The additions beyond the paper that the theorem does not cover (its bounds would not hold)."""
+    """The additions beyond the paper to the input, the measurements and the law, which the theorem does not
+    cover. The terms of d(t) (noise, gusts) are not here: Assumption 2 and the bounds of (15) read them from
+    cosim.theory.disturbance, the one list of them."""
     p, c = parameters["plant"], parameters["controller"]
     out = []
     if p.get("actuator", 0) == 1:
         out.append("rotor actuators (saturation, lag, effectiveness) are not the input model of (1) and (10).")
     if any(v > 0 for k, v in p.items() if k.startswith(("sigma_x[", "sigma_xdot["))):
         out.append("sensor noise: the law (16) and the proof assume exact measurements of x and xdot.")
-    if any(v != 0 for k, v in p.items() if k.startswith("gust_step_amp[")):
-        out.append("step gusts: d(t) jumps, so its derivative is unbounded and Assumption 2 fails.")
-    if any(v != 0 for k, v in p.items() if k.startswith("gust_cos_amp[")):
-        out.append("1-cos gusts are not included in zeta_Nd and zeta_Nddot: (19) is not established with them.")
     if c.get("limit_u", False):
         out.append("input limits: the law (16) has none; a clamped u is not the law the proof analyses.")
     return out
