@@ -169,6 +169,21 @@ def test_parse_controllers():
 
 # ------------------------------------------------------------------ the README's claims
 
+def readme_block(heading: str) -> str:
+    """The first fenced block after a line of the README that starts with heading."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    start = text.index(heading)
+    body = text.index("```\n", start) + 4
+    return text[body:text.index("```\n", body)]
+
+
+def test_the_readmes_paper_table_is_what_compare_prints_every_row(paper):
+    """README "The paper's scenario": the table of `cosim compare scenarios/paper.toml` as the command prints
+    it, row for row and digit for digit (review finding 18: the README lacked the initial error and the
+    last-25 % rows the command prints)."""
+    assert readme_block("**The paper's scenario** (`.venv/bin/cosim compare scenarios/paper.toml`") == table(paper) + "\n"
+
+
 def test_paper_smc_chatters_thousands_of_times_more_than_rise(paper):
     ratio = channel(paper, "smc", "input_roughness_after") / channel(paper, "rise", "input_roughness_after")
     assert ratio.min() > 1000                        # README: 4,800-60,000x
