@@ -85,7 +85,9 @@ def test_the_reviews_mismatch_is_not_certified(tmp_path: Path, overrides, b_psi,
     is 35.41 deg (2661 deg for the second). Now Delta_g's psi entry is 0.6 Jz_nominal / Jz and (19) fails."""
     out = cosim("verify", SMOOTH, *sets(overrides), "--out", str(tmp_path))
     assert out.returncode == 1, out.stdout + out.stderr
-    assert "verdict: FAILS: (19) (per-channel) does not hold in psi [" in out.stdout
+    # and psi's loop gain (k1 + 1) b_psi is below alpha1 (z's too in the second case: b_z = 0.8 x 6.804 / 13)
+    assert "verdict: FAILS: (19) (per-channel) does not hold in psi. k1 large enough: " in out.stdout
+    assert f"psi: b_i (k1_i + 1) = {4 * b_psi:.4g} < alpha1_i = 1" in out.stdout
     assert "(model mismatch): z 0.8 x " in out.stdout
     if b_psi == 0.132:
         assert "  b = 0.8, 0.5, 0.7, 0.132\n" in out.stdout and "psi 0.6 x 0.22 = 0.132" in out.stdout
@@ -116,12 +118,16 @@ def test_the_model_mismatch_scenario_fails_on_its_noise_with_the_scaled_b(tmp_pa
     assert [c["status"] for c in report["conditions"] if c["name"] in ("Assumption 2", "Assumption 4")] == ["fails", "holds"]
 
 
-def test_the_unchecked_k1_condition_is_what_a_small_effective_gain_needs(tmp_path: Path):
-    """README: with Jz = 0.05 and beta_psi = 3, (19) holds and verify exits 0, yet yaw does not converge, as
-    for the matched plant with b_psi = 0.132: "k1 large enough" is listed as not checked, and it is that."""
+def test_a_small_effective_yaw_gain_fails_the_necessary_condition_on_k1(tmp_path: Path):
+    """README: with Jz = 0.05 and beta_psi = 3, (19) holds, yet yaw does not converge, as for the matched plant
+    with b_psi = 0.132: (k1 + 1) b_psi = 0.528 < alpha1 = 1 fails k1's necessary condition (cosim.theory.k1;
+    psi's f is 0 since Jx = Jy), exit 1 (verify exited 0 here while k1 was only 'not checked')."""
     out = cosim("verify", SMOOTH, "--set", "plant.Jz=0.05", "--set", "controller.beta[4]=3", "--out", str(tmp_path / "v"))
-    assert out.returncode == 0, out.stdout + out.stderr
-    assert "not checked: k1 large enough" in out.stdout
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert "k1 large enough   FAILS: psi: b_i (k1_i + 1) = 0.528 < alpha1_i = 1: " in out.stdout
+    report = json.loads((tmp_path / "v" / "verify.json").read_text())
+    assert all(c["holds"] for c in report["beta"])                   # (19) holds: k1 alone fails
+    assert [f.partition(": ")[0] for f in report["failures"]] == ["k1 large enough"]
     for overrides in (["plant.Jz=0.05"], ["plant.b[4]=0.132"]):
         run = cosim("run", SMOOTH, *sets(overrides + ["controller.beta[4]=3"]), "--out", str(tmp_path / "r"),
                     "--quiet", "--no-plots")

@@ -50,7 +50,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from cosim.theory import disturbance, interval
+from cosim.theory import disturbance, interval, k1 as k1_gain
 from cosim.theory import symbolic as sym
 
 Values = Mapping[str, object]
@@ -171,6 +171,7 @@ class Report:
     euclidean_bound: ChannelBound
     euclidean: BetaCheck
     disturbance: list[disturbance.Term]     # the terms of d(t) beyond the sinusoids: Assumption 2 reads them
+    k1_checks: list[k1_gain.ChannelGain]    # the necessary condition on k1, per channel
     reading: str = READING_CHANNEL
     assumptions: list[AssumptionCheck] = field(default_factory=list)
     horizon: float = 0.0
@@ -201,6 +202,7 @@ class Report:
                 "epsilon": self.epsilon.to_dict(), "bounds": [c.to_dict() for c in self.bounds],
                 "beta": [c.to_dict() for c in self.beta], "euclidean_bound": self.euclidean_bound.to_dict(),
                 "euclidean": self.euclidean.to_dict(), "disturbance": [d.to_dict() for d in self.disturbance],
+                "k1": [c.to_dict() for c in self.k1_checks],
                 "assumptions": [a.to_dict() for a in self.assumptions]}
 
 
@@ -562,9 +564,17 @@ def conditions(report: Report) -> list[Condition]:
     euclid = Condition(f"(19) {READING_EUCLIDEAN}", _status(report.euclidean.holds), _beta_detail([report.euclidean]),
                        report.reading == READING_EUCLIDEAN)
     out += [channel, euclid] if report.reading == READING_CHANNEL else [euclid, channel]
-    out.append(Condition("k1 large enough", NOT_CHECKED, K1_NOT_CHECKED, False))
+    out.append(k1_condition(report.k1_checks))
     out.append(Condition("w(0) in S", NOT_CHECKED, W0_NOT_CHECKED, False))
     return out
+
+
+def k1_condition(checks: Sequence[k1_gain.ChannelGain]) -> Condition:
+    """Fails where the necessary condition on k1 fails (cosim.theory.k1); else not checked, saying where it held."""
+    failed = k1_gain.failures(checks)
+    if failed:
+        return Condition("k1 large enough", FAILS, failed)
+    return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.passed(checks)}; {K1_NOT_CHECKED}", False)
 
 
 def mismatch_text(e: Epsilon) -> str:
@@ -588,7 +598,8 @@ def verify(plant: Values, controller: Values, horizon: float = 40.0,
 
     reading chooses which reading of (19)'s norms decides (READINGS); the other is reported.
     k1 "large enough" and w(0) in S have no computable threshold in the paper (they depend
-    on the unknown rho of (15)), so they are listed as not checked.
+    on the unknown rho of (15)), so they are listed as not checked, except that k1 fails where its
+    necessary condition (cosim.theory.k1) fails.
     """
     if reading not in READINGS:
         raise ValueError(f"reading {reading!r}: must be one of {', '.join(READINGS)}")
@@ -599,5 +610,6 @@ def verify(plant: Values, controller: Values, horizon: float = 40.0,
     assumptions = check_assumptions(t, x, controller, x_d, x_d_dot) if t is not None and x is not None else []
     note = (f"zeta values are [sampled max, guaranteed upper bound] over [0, {nd.window:g} s] on a grid of at least "
             f"{SAMPLES_PER_PERIOD} points per period; (19) is decided with the upper bounds.")
-    return Report(epsilon, nd.channels, checks, nd.euclidean, euclid, nd.disturbance, reading, assumptions,
+    gains = k1_gain.necessary(plant, controller, epsilon.b)
+    return Report(epsilon, nd.channels, checks, nd.euclidean, euclid, nd.disturbance, gains, reading, assumptions,
                   float(horizon), nd.window, note)
