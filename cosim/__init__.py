@@ -1,4 +1,5 @@
-"""Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs on fmpy.
+"""Co-simulation of systems of FMUs: by default the QuadrotorPlant and RiseController FMUs in closed loop
+(FMI 2.0 through the FMUs' C API, FMI 3.0 through fmpy).
 
 The API is imported on first use (PEP 562), so that `python -m cosim` starts
 its command line, and its Ctrl-C handling, before numpy and fmpy are loaded."""

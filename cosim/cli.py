@@ -189,8 +189,9 @@ class OneLineParser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(
         prog="cosim",
-        description="Closed-loop co-simulation of the QuadrotorPlant and RiseController FMUs "
-                    "(Ton and MacKunis, CDC 2012) on fmpy. Set up first: make setup (see the README).",
+        description="Co-simulation of a system of FMI 2.0 or 3.0 Co-Simulation FMUs, by default the "
+                    "QuadrotorPlant and RiseController FMUs of Ton and MacKunis (CDC 2012) in closed loop: "
+                    "runs, comparisons, Theorem 1's check, campaigns. Set up first: make setup (see the README).",
         epilog="Exit status: 0 success, 1 the run failed, a check did not hold or results could not be written, "
                "2 bad input (nothing runs), 3 a bug in cosim, 130 interrupted (Ctrl-C; what was computed is written).")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")

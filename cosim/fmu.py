@@ -96,16 +96,28 @@ PLATFORM = "linux64"   # the FMI 2.0 binaries' folder (cosim.fmu3.PLATFORM: FMI 
 
 
 @functools.cache
+def _extraction() -> tuple[str, int]:
+    """One temporary folder per process for its extracted FMUs, removed when the process exits, and
+    the process that made it."""
+    folder, owner = tempfile.mkdtemp(prefix="cosim-fmus-"), os.getpid()
+    atexit.register(_remove_folder, folder, owner)
+    return folder, owner
+
+
 def _extraction_folder() -> str:
-    """One temporary folder per process for its extracted FMUs, removed when the process exits."""
-    folder = tempfile.mkdtemp(prefix="cosim-fmus-")
-    atexit.register(_remove_folder, folder, os.getpid())
-    return folder
+    return _extraction()[0]
 
 
 def _remove_folder(folder: str, owner: int) -> None:
     if os.getpid() == owner:   # a forked child leaves its parent's folder alone
         shutil.rmtree(folder, ignore_errors=True)
+
+
+def remove_extracted() -> None:
+    """This process's extracted FMUs, removed now, for an exit that skips the atexit handlers (the
+    command's after a Ctrl-C, cosim.__main__); the instances must be freed already."""
+    if _extraction.cache_info().currsize:
+        _remove_folder(*_extraction())
 
 
 @functools.cache

@@ -27,6 +27,7 @@ while cosim.run imports it in a thread meanwhile. The Python loop uses NumPy thr
 from __future__ import annotations
 
 import ctypes
+import errno
 import functools
 import mmap
 import sys
@@ -148,7 +149,12 @@ class _Record:
         self.rows, self.width = rows, width
         size = max(rows * width, 1) * ctypes.sizeof(ctypes.c_double)
         private = {"flags": mmap.MAP_PRIVATE} if hasattr(mmap, "MAP_PRIVATE") else {}   # as malloc's memory:
-        self._memory = mmap.mmap(-1, size, **private)                                  # not shared with a child
+        try:
+            self._memory = mmap.mmap(-1, size, **private)                              # not shared with a child
+        except OSError as error:   # as np.empty would say it: nothing is computed yet (cosim.exits)
+            if error.errno == errno.ENOMEM:
+                raise MemoryError(f"a record of {rows} rows x {width} values ({size / 2**20:.0f} MiB)") from None
+            raise
         self._first = ctypes.c_double.from_buffer(self._memory)   # the C loop's pointer into the mapping
 
     def pointer(self) -> Any:

@@ -529,6 +529,21 @@ def test_a_second_ctrl_c_in_a_run_stops_at_once_with_one_line(tmp_path: Path):
     assert stderr in ("", "interrupted (Ctrl-C)\n"), stderr
 
 
+def test_a_ctrl_c_in_a_run_removes_the_extracted_fmus(tmp_path: Path):
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    p = subprocess.Popen([PYTHON, "-m", "cosim", "run", PAPER, "--out", str(tmp_path / "o"), "--quiet", "--no-plots",
+                          "--set", "simulation.stop_time=400", "--set", "plant.T_d=1e-5"],
+                         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env={**os.environ, "TMPDIR": str(temporary)})
+    wait_for_library(p, "RiseController.so")
+    assert extracted(temporary) != []
+    p.send_signal(signal.SIGINT)
+    stdout, stderr = p.communicate(timeout=120)
+    assert p.returncode == 130 and (tmp_path / "o" / "metrics.json").is_file(), stderr
+    assert extracted(temporary) == []
+
+
 def wait_for_library(p: subprocess.Popen, name: str, timeout: float = 120) -> None:
     """Until process p has loaded a shared library of this name (or has ended)."""
     deadline = time.monotonic() + timeout
@@ -555,11 +570,18 @@ samples = 12
 """
 
 
-def start_campaign(path: Path, out: Path, *args: str, plots: bool = False) -> subprocess.Popen:
-    """The campaign command in a process group of its own, as a terminal runs it."""
+def start_campaign(path: Path, out: Path, *args: str, plots: bool = False,
+                   temporary: Path | None = None) -> subprocess.Popen:
+    """The campaign command in a process group of its own, as a terminal runs it (TMPDIR=temporary)."""
+    env = None if temporary is None else {**os.environ, "TMPDIR": str(temporary)}
     return subprocess.Popen([PYTHON, "-m", "cosim", "campaign", str(path), "--out", str(out), "--quiet",
                              *([] if plots else ["--no-plots"]), *args], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, start_new_session=True)
+                            text=True, start_new_session=True, env=env)
+
+
+def extracted(temporary: Path) -> list[str]:
+    """The extraction folders cosim left in this TMPDIR."""
+    return sorted(p.name for p in temporary.glob("cosim-fmus-*"))
 
 
 def workers(p: subprocess.Popen) -> list[int]:
@@ -598,13 +620,15 @@ def campaign(tmp_path: Path) -> Path:
 
 
 def test_ctrl_c_in_a_campaign_keeps_the_finished_runs_without_a_worker_traceback(tmp_path: Path, campaign: Path):
-    out = tmp_path / "c"
-    p = start_campaign(campaign, out)
+    out, temporary = tmp_path / "c", tmp_path / "tmp"
+    temporary.mkdir()
+    p = start_campaign(campaign, out, temporary=temporary)
     wait_until(p, lambda: rows(out / "runs.csv") >= 1)
     os.killpg(p.pid, signal.SIGINT)
     done = finish(p)
     assert_clean(done, 130)
     assert done.stderr == "" and "interrupted" in done.stdout and "--resume" in done.stdout
+    assert extracted(temporary) == []   # the interrupted command's extracted FMUs are removed too
     kept = rows(out / "runs.csv")
     assert 1 <= kept < 12
     again = cosim("campaign", str(campaign), "--out", str(out), "--quiet", "--no-plots", "--resume")
@@ -616,13 +640,16 @@ def test_a_second_ctrl_c_stops_at_once_with_one_line(tmp_path: Path, campaign: P
     out = tmp_path / "c"
     # With plots, the orderly stop that the first Ctrl-C starts takes over a second (matplotlib), so
     # the second one surely lands inside it: without them it can end in under 0.2 s (a CI failure).
-    p = start_campaign(campaign, out, plots=True)
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    p = start_campaign(campaign, out, plots=True, temporary=temporary)
     wait_until(p, lambda: rows(out / "runs.csv") >= 1)
     os.killpg(p.pid, signal.SIGINT)
     time.sleep(0.2)
     os.killpg(p.pid, signal.SIGINT)
     done = finish(p)
     assert_clean(done, 130)
+    assert extracted(temporary) == []   # left without waiting for the cluster, but not without cleaning up
     assert done.stderr.strip().splitlines() == ["interrupted (Ctrl-C): the runs that finished are in runs.csv; "
                                                 "--resume completes the campaign"], done.stderr
     again = cosim("campaign", str(campaign), "--out", str(out), "--quiet", "--no-plots", "--resume")

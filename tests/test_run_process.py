@@ -161,3 +161,47 @@ def test_everything_printed_reaches_a_file_or_a_pipe_before_the_fast_exit(tmp_pa
                               env=buffered, timeout=300).returncode
     text = log.read_text()
     assert code == 0 and "status: OK" in text and text.rstrip().endswith(f"to {tmp_path / 'o'}/")
+
+
+@pytest.mark.parametrize("closed", [">&-", "2>&-"])
+def test_a_command_started_with_stdout_or_stderr_closed_keeps_its_exit_status(tmp_path: Path, closed: str):
+    # Python then has sys.stdout (or sys.stderr) None: nothing to flush, and the status is the command's.
+    command = f"{sys.executable} -m cosim run {PAPER} --out {tmp_path} --quiet --no-plots {' '.join(SHORT)}"
+    ok = subprocess.run(["bash", "-c", f"{command} {closed}"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    refused = subprocess.run(["bash", "-c", f"{command} --set plant.m=0 {closed}"], cwd=ROOT, capture_output=True,
+                             text=True, timeout=300)
+    assert (ok.returncode, refused.returncode) == (0, 2), ok.stderr + refused.stderr
+    assert "Traceback" not in ok.stderr + refused.stderr
+    assert json.loads((tmp_path / "metrics.json").read_text())["status"] == "OK"
+
+
+C_PRINT = """
+import ctypes, sys
+ctypes.CDLL(None).printf(b"a line an FMU printed with printf\\n")   # C stdio, which Python does not flush
+sys.argv = ["cosim", *sys.argv[1:]]
+from cosim.__main__ import command
+command()
+"""
+
+
+def test_what_an_fmu_printed_with_c_stdio_reaches_a_file(tmp_path: Path):
+    log = tmp_path / "out.txt"
+    buffered = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    with log.open("w") as handle:
+        code = subprocess.run([sys.executable, "-c", C_PRINT, "run", PAPER, "--out", str(tmp_path / "o"), "--quiet",
+                               "--no-plots", *SHORT], cwd=ROOT, stdout=handle, stderr=subprocess.PIPE, env=buffered,
+                              timeout=300).returncode
+    assert code == 0 and "a line an FMU printed with printf" in log.read_text()
+
+
+def test_a_record_larger_than_the_memory_allowed_is_out_of_memory_before_anything_runs(tmp_path: Path):
+    import resource
+
+    def limited() -> None:   # 3 GB of address space; the record of 5,000 s at 1 ms needs 3.4 GB
+        resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))
+
+    out = subprocess.run([sys.executable, "-m", "cosim", "run", PAPER, "--out", str(tmp_path / "o"), "--quiet",
+                          "--no-plots", "--set", "simulation.stop_time=5000", "--set", "metrics.after=1"], cwd=ROOT,
+                         capture_output=True, text=True, preexec_fn=limited, timeout=300)
+    assert out.returncode == 1 and out.stderr.startswith("error: out of memory"), out.stderr
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
