@@ -128,10 +128,19 @@ def test_the_exit_status_of_a_failed_run_survives_the_teardown(tmp_path: Path):
 
 THREADED = """
 import sys, threading, time
+import cosim.cli
+done, main = threading.Event(), cosim.cli.main
 def late():
-    time.sleep(0.5)
+    done.wait()   # alive when the command's main() has returned: the exit must wait for it
+    time.sleep(0.3)
     print("the other thread finished", flush=True)
-threading.Thread(target=late).start()   # alive when the command ends: the exit must wait for it
+def main_then_done(*args):
+    try:
+        return main(*args)
+    finally:
+        done.set()
+cosim.cli.main = main_then_done
+threading.Thread(target=late).start()
 sys.argv = ["cosim", *sys.argv[1:]]
 from cosim.__main__ import command
 command()
