@@ -20,7 +20,7 @@ import zipfile
 from pathlib import Path
 from typing import Any, Callable
 
-from . import interface
+from . import archive as archive_, interface
 from .fmi2_abi import (CO_SIMULATION_FUNCTIONS, SIGNATURES, fmi2CallbackAllocateMemory, fmi2CallbackFreeMemory,
                        fmi2CallbackFunctions, fmi2CallbackLogger, fmi2CoSimulation, fmi2Terminated)
 from .interface import Variable
@@ -116,11 +116,20 @@ def _extracted(path: str, mtime_ns: int) -> str:
     del mtime_ns  # part of the cache key only
     target = tempfile.mkdtemp(prefix=f"{Path(path).stem}-", dir=_extraction_folder())
     wanted = ("resources/", "binaries/")
-    with zipfile.ZipFile(path) as archive:
+    try:
+        opened = zipfile.ZipFile(path)
+    except archive_.DAMAGE:
+        raise ScenarioError(archive_.unreadable(path)) from None
+    with opened as archive:
         names = archive.namelist()
         for name in names:
             _check_member(path, name)
-        archive.extractall(target, members=[n for n in names if n == "modelDescription.xml" or n.startswith(wanted)])
+        for name in names:   # one by one, so that a damaged member is named
+            if name == "modelDescription.xml" or name.startswith(wanted):
+                try:
+                    archive.extract(name, target)
+                except archive_.DAMAGE as error:
+                    raise ScenarioError(archive_.damaged(path, name, error)) from None
     return target
 
 

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from . import archive as archive_
+
 TYPES = ("Real", "Integer", "Boolean")   # the FMI 2.0 types the project's FMUs use (no String, no Enumeration)
 
 
@@ -147,10 +149,16 @@ def _xml_text(path: Path) -> bytes:
     if path.suffix == ".xml":
         return path.read_bytes()
     try:
-        with zipfile.ZipFile(path) as archive:
+        archive = zipfile.ZipFile(path)
+    except archive_.DAMAGE:
+        raise InterfaceError(archive_.unreadable(path)) from None
+    with archive:
+        try:
             return archive.read("modelDescription.xml")
-    except (zipfile.BadZipFile, KeyError):
-        raise InterfaceError(f"{path}: not an FMU (no modelDescription.xml in a zip archive)") from None
+        except KeyError:
+            raise InterfaceError(f"{path}: not an FMU (no modelDescription.xml in its zip archive)") from None
+        except archive_.DAMAGE as error:
+            raise InterfaceError(archive_.damaged(path, "modelDescription.xml", error)) from None
 
 
 def _parse(path: Path, xml: bytes) -> Interface:
