@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 from pathlib import Path
@@ -23,10 +24,11 @@ def _run(args: argparse.Namespace) -> int:
         scenario = load_scenario(path, overrides)
     with phases.span("output folder"):
         check_writable(out)
+    unprinted: list[OSError] = []   # stdout's failure (a full disk, a closed pipe): the files are written still
     try:
         with interrupt.deferred():   # Ctrl-C stops the run at its next chunk; what was computed is written
             output = run_scenario(scenario, out, progress=not args.quiet, plots=not args.no_plots,
-                                  measured=_print_table)   # before any file
+                                  measured=lambda m: _print_table(m, unprinted))   # before any file
     except PartlyWritten as error:
         written = ", ".join(f.name for f in error.output.files) or "nothing"
         raise WriteError(f"{error.filename or out / next(iter(error.failed))}: {error.strerror or error}: the run "
@@ -39,15 +41,31 @@ def _run(args: argparse.Namespace) -> int:
         raise WriteError(f"{error.filename or out}: {error.strerror or error}: the run was computed but its "
                          f"results could not all be written to {out}/") from None
     why = "" if args.no_plots else output.metrics.not_computed.get("*", "")   # metrics.not_measurable
-    print(f"wrote {', '.join(f.name for f in output.files)} to {out}/" + (f" (no figures: {why})" if why else ""))
+    wrote = f"wrote {', '.join(f.name for f in output.files)} to {out}/"
+    _print(wrote + (f" (no figures: {why})" if why else ""), unprinted)
+    if unprinted:
+        raise WriteError(f"stdout: {unprinted[0].strerror or unprinted[0]}: the table could not be printed; "
+                         f"the run's results are complete: {wrote}")
     if output.result.status == interrupt.INTERRUPTED:
         return EXIT_INTERRUPTED
     return EXIT_OK if output.result.status == "OK" else EXIT_FAILED
 
 
-def _print_table(m: object) -> None:
+def _print_table(m: object, unprinted: list[OSError]) -> None:
     from .metrics import table   # imported while the FMUs stepped (cosim.run)
-    print(table(m), flush=True)
+    _print(table(m), unprinted)
+
+
+def _print(text: str, unprinted: list[OSError]) -> None:
+    """print and flush; a stdout that cannot take it is kept in unprinted (once) and given up: its
+    unwritten text would fail again at every later print and at exit."""
+    if unprinted:
+        return
+    try:
+        print(text, flush=True)
+    except OSError as error:
+        unprinted.append(error)
+        sys.stdout = open(os.devnull, "w", encoding="utf-8")   # noqa: SIM115 - stdout until the process exits
 
 
 # run's options whose text is a value as --set reads it (a number, "10 ms", 3): the same reader as their keys'
