@@ -14,6 +14,7 @@ import atexit
 import ctypes
 import functools
 import os
+import re
 import shutil
 import tempfile
 import zipfile
@@ -92,6 +93,7 @@ def _native_logger() -> int | None:
     return ctypes.cast(ctypes.CDLL(str(NATIVE_LIBRARY)).cosimLogger, ctypes.c_void_p).value
 
 
+C_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")   # what a modelIdentifier must be
 PLATFORM = "linux64"   # the FMI 2.0 binaries' folder (cosim.fmu3.PLATFORM: FMI 3.0's)
 
 
@@ -164,7 +166,17 @@ def fmu_path(name: str, fmu_dir: Path | None = None) -> Path:
 
 
 def shared_library(path: Path, unzipdir: str, platform: str, identifier: str) -> str:
-    """The FMU's binary for this machine; a user's FMU without one is refused naming it and what it has."""
+    """The FMU's binary for this machine; a user's FMU without one is refused naming it and what it has,
+    and so is a modelIdentifier that is not a C name (the standard's rule: it prefixes the FMU's functions
+    and names its binary, which must be binaries/PLATFORM/<modelIdentifier>.so inside the archive, not
+    a path elsewhere)."""
+    if not identifier:
+        raise ScenarioError(f"{path}: no CoSimulation element with a modelIdentifier in its modelDescription.xml: "
+                            f"not a Co-Simulation FMU")
+    if not C_NAME.fullmatch(identifier):
+        raise ScenarioError(f"{path}: modelIdentifier {identifier!r} is not a C name (letters, digits and _, not "
+                            f"starting with a digit), as the FMI standard requires: it names the binary "
+                            f"binaries/{platform}/<modelIdentifier>.so inside the archive")
     library = os.path.join(unzipdir, "binaries", platform, identifier + ".so")
     if not os.path.isfile(library):
         folder = os.path.join(unzipdir, "binaries")
@@ -173,6 +185,30 @@ def shared_library(path: Path, unzipdir: str, platform: str, identifier: str) ->
         raise ScenarioError(f"{path}: no {platform} binary (binaries/{platform}/{identifier}.so), which this "
                             f"machine needs; {has}")
     return library
+
+
+# The FMUs declaring canBeInstantiatedOnlyOncePerProcess that have an instance in this process: their
+# binary's path -> that instance's name. The flag is about the process (the FMU's library is loaded once
+# for all of it), so this bookkeeping is too.
+_ONLY_INSTANCE: dict[str, str] = {}
+
+
+def claim_instance(fmu: Any) -> None:
+    """Refuse a second instance of an FMU that may be instantiated only once per process."""
+    if not fmu.interface.once_per_process:
+        return
+    other = _ONLY_INSTANCE.get(fmu.library_path)
+    if other is not None:
+        raise ScenarioError(f"{fmu.path}: declares canBeInstantiatedOnlyOncePerProcess and already has an instance "
+                            f"in this process ({other!r}), so it cannot also be {fmu.name!r}: use it in one "
+                            f"component, and close (Simulator.close) the simulator that holds it before another "
+                            f"uses it")
+    _ONLY_INSTANCE[fmu.library_path] = fmu.name
+
+
+def release_instance(fmu: Any) -> None:
+    if fmu.interface.once_per_process and _ONLY_INSTANCE.get(fmu.library_path) == fmu.name:
+        del _ONLY_INSTANCE[fmu.library_path]
 
 
 def open_library(path: Path, unzipdir: str, library_path: str) -> ctypes.CDLL:
@@ -224,8 +260,13 @@ class FMU:
         identifier = self.interface.model_identifier
         self.library_path = shared_library(self.path, self.unzipdir, PLATFORM, identifier)
         self.raw = Fmi2Functions(open_library(self.path, self.unzipdir, self.library_path))
+        claim_instance(self)
         self._callbacks = self._make_callbacks()
-        self.component = self._instantiate()
+        try:
+            self.component = self._instantiate()
+        except ScenarioError:
+            release_instance(self)
+            raise
 
     def _instantiate(self) -> int:
         """fmi2Instantiate as fmpy's FMU2Slave.instantiate called it for cosim: the resources folder's
@@ -325,6 +366,7 @@ class FMU:
             self.raw["fmi2FreeInstance"](self.component)
             self.component = None
             _LOG_SINKS.pop(self._sink_key, None)
+            release_instance(self)
 
     # ---- values by name
 

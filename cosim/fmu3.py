@@ -17,8 +17,8 @@ from typing import Any, Callable
 from fmpy.fmi3 import FMU3Slave
 
 from . import interface
-from .errors import PartialArray
-from .fmu import FMU, _extracted, instantiate, shared_library
+from .errors import PartialArray, ScenarioError
+from .fmu import FMU, _extracted, claim_instance, instantiate, release_instance, shared_library
 
 _C = ctypes
 _VR = _C.POINTER(_C.c_uint)
@@ -70,7 +70,12 @@ class FMU3(FMU):
         self.library_path = shared_library(self.path, unzipdir, PLATFORM, identifier)
         self.slave = FMU3Slave(guid=self.interface.guid, unzipDirectory=unzipdir, modelIdentifier=identifier,
                                instanceName=instance_name)
-        instantiate(self, "fmi3InstantiateCoSimulation", lambda: self.slave.instantiate(logMessage=self._log))
+        claim_instance(self)
+        try:
+            instantiate(self, "fmi3InstantiateCoSimulation", lambda: self.slave.instantiate(logMessage=self._log))
+        except ScenarioError:
+            release_instance(self)
+            raise
         self.component = self.slave.component
         self.raw = Fmi3Functions(self.library_path)
 
@@ -98,6 +103,7 @@ class FMU3(FMU):
         if self.component is not None:
             self.slave.freeInstance()
             self.component = None
+            release_instance(self)
 
     # ---- values: whole arrays
 

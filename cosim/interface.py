@@ -78,6 +78,7 @@ class Interface:
     variables: dict[str, Variable]                     # by name, in document order
     dependencies: dict[str, tuple[str, ...] | None]    # output -> inputs it depends on (None: on all of them)
     units: tuple[Unit, ...]
+    once_per_process: bool = False   # CoSimulation/@canBeInstantiatedOnlyOncePerProcess
 
     def variable(self, name: str) -> Variable:
         try:
@@ -187,7 +188,12 @@ def _parse(path: Path, xml: bytes) -> Interface:
     units = tuple(_unit(u) for u in root.iterfind("UnitDefinitions/Unit"))
     return Interface(path, root.get("modelName", ""), cs.get("modelIdentifier", "") if cs is not None else "",
                      root.get("guid", ""), root.get("description", ""), root.get("fmiVersion", ""),
-                     variables, dependencies, units)
+                     variables, dependencies, units, once_per_process(cs))
+
+
+def once_per_process(cs: ET.Element | None) -> bool:
+    """canBeInstantiatedOnlyOncePerProcess of a CoSimulation element (FMI 2.0 and 3.0; false by default)."""
+    return cs is not None and cs.get("canBeInstantiatedOnlyOncePerProcess", "false") in ("true", "1")
 
 
 def _variable(path: Path, index: int, sv: ET.Element) -> Variable:

@@ -14,7 +14,7 @@ import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from .interface import Interface, InterfaceError, Variable, _unit, typed
+from .interface import Interface, InterfaceError, Variable, _unit, once_per_process, typed
 
 TYPES = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean"}   # those the project's FMUs use
 
@@ -82,4 +82,4 @@ def parse(path: Path, root: ET.Element) -> Interface:
     units = tuple(_unit(u) for u in root.iterfind("UnitDefinitions/Unit"))
     return Interface(path, root.get("modelName", ""), cs.get("modelIdentifier", "") if cs is not None else "",
                      root.get("instantiationToken", ""), root.get("description", ""), root.get("fmiVersion", ""),
-                     variables, dependencies, units)
+                     variables, dependencies, units, once_per_process(cs))
