@@ -29,7 +29,7 @@ from .errors import ScenarioError
 from .locate import HOW_TO_BUILD, build_dir
 
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_FMU_DIR = build_dir() / "fmus"     # see cosim.locate: COSIM_BUILD_DIR, the package's copy, build/
@@ -42,6 +42,21 @@ class FMUError(RuntimeError):
         self.instance, self.function, self.status, self.messages = instance, function, status, messages
         said = " ".join(messages) if messages else "(the FMU logged no message)"
         super().__init__(f"{instance}: {function} returned {STATUS_NAMES[status]}: {said}")
+
+
+class Unusable(FMUError):
+    """A call to an FMU an instance of which returned Fatal in this process: the FMI standard allows no call
+    to any of its instances after that (the computations of all of them are corrupted), a new one included."""
+
+    def __init__(self, fmu: Any, function: str):
+        RuntimeError.__init__(self, f"{fmu.path}: an instance of it returned Fatal earlier in this process, after "
+                                    f"which the FMI standard allows no call to any of its instances ({function} "
+                                    f"not called): run it in a new process")
+        self.instance, self.function, self.status, self.messages = fmu.name, function, FATAL, [str(self)]
+
+
+# The binaries of the FMUs one instance of which returned Fatal in this process (see Unusable).
+_FATAL: set[str] = set()
 
 
 # Each instance's messages go to its own list. The logger is cosimLogger of
@@ -260,6 +275,7 @@ class FMU:
         identifier = self.interface.model_identifier
         self.library_path = shared_library(self.path, self.unzipdir, PLATFORM, identifier)
         self.raw = Fmi2Functions(open_library(self.path, self.unzipdir, self.library_path))
+        self.check_usable("fmi2Instantiate")
         claim_instance(self)
         self._callbacks = self._make_callbacks()
         try:
@@ -307,6 +323,7 @@ class FMU:
     def check(self, function: str, status: int) -> int:
         """Raise FMUError with the FMU's messages if status is worse than Warning."""
         if status > WARNING:
+            self.failed(status)
             raise FMUError(self.name, function, status, self.take_messages())
         return status
 
@@ -315,7 +332,22 @@ class FMU:
 
     # ---- life cycle
 
+    @property
+    def usable(self) -> bool:
+        """False once an instance of this FMU returned Fatal in this process: nothing may call it then."""
+        return self.library_path not in _FATAL
+
+    def check_usable(self, function: str) -> None:
+        if not self.usable:
+            raise Unusable(self, function)
+
+    def failed(self, status: int) -> None:
+        """A call of this instance returned status (worse than Warning): Fatal makes its FMU unusable."""
+        if status == FATAL:
+            _FATAL.add(self.library_path)
+
     def reset(self) -> None:
+        self.check_usable("fmi2Reset")
         self.take_messages()
         self.call("fmi2Reset")
 
@@ -326,8 +358,12 @@ class FMU:
     def exit_initialization(self) -> None:
         self.call("fmi2ExitInitializationMode")
 
-    def terminated(self) -> bool:
-        """fmi2GetBooleanStatus(fmi2Terminated): the FMU says it cannot go on (e.g. the plant past Assumption 1)."""
+    def terminated(self, status: int) -> bool:
+        """fmi2GetBooleanStatus(fmi2Terminated) after a doStep that returned status: the FMU says it cannot go
+        on (e.g. the plant past Assumption 1). Asked after a Discard only: FMI 2.0 allows the call in its
+        state stepFailed, not in the states Error and Fatal."""
+        if status != DISCARD:
+            return False
         value = ctypes.c_int(0)
         status = self.raw["fmi2GetBooleanStatus"](self.component, fmi2Terminated, ctypes.byref(value))
         return status <= WARNING and bool(value.value)
@@ -363,7 +399,8 @@ class FMU:
         """fmi2FreeInstance. The library stays loaded for the process, as it did on fmpy (whose dlclose
         dropped one of two references): other instances of the same file share it."""
         if self.component is not None:
-            self.raw["fmi2FreeInstance"](self.component)
+            if self.usable:   # after Fatal the instance is left as it is: FMI allows not even this call
+                self.raw["fmi2FreeInstance"](self.component)
             self.component = None
             _LOG_SINKS.pop(self._sink_key, None)
             release_instance(self)

@@ -70,6 +70,7 @@ class FMU3(FMU):
         self.library_path = shared_library(self.path, unzipdir, PLATFORM, identifier)
         self.slave = FMU3Slave(guid=self.interface.guid, unzipDirectory=unzipdir, modelIdentifier=identifier,
                                instanceName=instance_name)
+        self.check_usable("fmi3InstantiateCoSimulation")
         claim_instance(self)
         try:
             instantiate(self, "fmi3InstantiateCoSimulation", lambda: self.slave.instantiate(logMessage=self._log))
@@ -85,6 +86,7 @@ class FMU3(FMU):
     # ---- life cycle
 
     def reset(self) -> None:
+        self.check_usable("fmi3Reset")
         self.take_messages()
         self.last_terminate = False
         self.call("fmi3Reset")
@@ -95,13 +97,14 @@ class FMU3(FMU):
     def exit_initialization(self) -> None:
         self.call("fmi3ExitInitializationMode")
 
-    def terminated(self) -> bool:
-        """FMI 3.0 says it with the failed doStep's terminateSimulation (the plant past Assumption 1)."""
+    def terminated(self, status: int) -> bool:
+        """FMI 3.0 says it with the failed doStep's terminateSimulation (the plant past Assumption 1): no call."""
         return self.last_terminate
 
     def free(self) -> None:
         if self.component is not None:
-            self.slave.freeInstance()
+            if self.usable:   # after Fatal: not even this call
+                self.slave.freeInstance()
             self.component = None
             release_instance(self)
 

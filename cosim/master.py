@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
 from . import interrupt, phases, schedule, versions
-from .fmu import FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, open_fmu
+from .fmu import DISCARD, FMU, NATIVE_LIBRARY, STATUS_NAMES, FMUError, open_fmu
 from .locate import HOW_TO_BUILD
 from .errors import PartialArray
 from .scenario import Scenario, ScenarioError
@@ -286,6 +286,16 @@ class Loop:
         return n + 1, 0, "", ""
 
 
+def _may_terminate(fmu: FMU, source: FMU | None, status: int) -> bool:
+    """Whether FMI allows fmi2Terminate (fmi3Terminate) of fmu after the run ended in status from source
+    (None: from an exchange, whose get or set of any instance may have failed): not in the state Error an
+    Error or Fatal leaves (fmi2Reset and fmi2FreeInstance are allowed there; cosim resets before the next
+    run), and after Fatal no instance of that FMU is called at all."""
+    if not fmu.usable:
+        return False
+    return status <= DISCARD or (source is not None and fmu is not source)
+
+
 class Simulator:
     """The FMUs of the systems it runs, extracted and instantiated once, reused for every run (fmi2Reset)."""
 
@@ -380,13 +390,17 @@ class Simulator:
                 rows, status, who, function = loop.run_native(self.native, *args)
             else:
                 rows, status, who, function = loop.run(*args)
-        message, terminated = "", False
+        message, terminated, source = "", False, None
         if status:
             source = fmus.get(who)
+            if source is not None:
+                source.failed(status)
             said = source.take_messages() if source else [m for f in loop.fmus for m in f.take_messages()]
             message = " ".join(said) or f"{who}: {function} returned {STATUS_NAMES[status]}"
-            terminated = source is not None and source.terminated()
+            terminated = source is not None and source.terminated(status)
         for fmu in loop.fmus:
+            if not _may_terminate(fmu, source, status):
+                continue
             ended = fmu.terminate()
             if ended > 1 and not status:   # a run that ended well must also terminate well
                 status, message = ended, " ".join(fmu.take_messages()) or f"{fmu.name}: Terminate failed"

@@ -106,3 +106,77 @@ def test_an_fmu_without_the_flag_has_as_many_instances_as_asked(tmp_path: Path, 
         assert fmus["controller"].component != fmus["controller2"].component
         assert other.fmus(_two(fmu))["controller"].component not in (fmus["controller"].component,
                                                                      fmus["controller2"].component)
+
+
+# ---- after a doStep's Error or Fatal: only the calls the FMI 2.0 state machine allows ---------------
+# The project's FMUs never return Fatal, and their doStep's Error leaves them able to go on, so the
+# controller's doStep is made to return the status at its third step; every fmi2 call the master makes is
+# recorded on the real FMUs, which answer every other call themselves.
+
+def _recorded(sim: Simulator, scenario, calls: list[tuple[str, str]], fail: dict[str, int]) -> None:
+    for name, fmu in sim.fmus(scenario.system).items():
+        for function, real in list(fmu.raw.items()):
+            def call(*args, _instance=name, _function=function, _real=real):
+                calls.append((_instance, _function))
+                if _instance == "controller" and _function == "fmi2DoStep" and fail:
+                    fail["steps"] -= 1
+                    if fail["steps"] == 0:
+                        return fail["status"]
+                return _real(*args)
+            fmu.raw[function] = call
+
+
+def _after_failure(calls: list[tuple[str, str]], instance: str) -> list[str]:
+    """The calls of instance after the controller's failing doStep."""
+    failing = max(i for i, call in enumerate(calls) if call == ("controller", "fmi2DoStep"))
+    return [function for who, function in calls[failing + 1:] if who == instance]
+
+
+def _own_controller(tmp_path: Path):
+    from cosim.run import load_scenario
+    fmu = edited(tmp_path / "my" / "Ctrl.fmu")   # a file of its own: a Fatal makes it unusable in this process
+    return fmu, load_scenario(scenario(tmp_path, fmu), [])
+
+
+def test_after_a_dostep_error_the_instance_is_neither_asked_nor_terminated_but_reset(tmp_path: Path):
+    fmu, run = _own_controller(tmp_path)
+    calls: list[tuple[str, str]] = []
+    fail = {"steps": 3, "status": 3}
+    with Simulator(native=False) as sim:
+        _recorded(sim, run, calls, fail)
+        result = sim.run(run)
+        assert result.status == "Error" and result.failed == "controller" and not result.terminated
+        assert _after_failure(calls, "controller") == []   # no fmi2GetBooleanStatus, no fmi2Terminate
+        assert "fmi2Terminate" in _after_failure(calls, "plant")   # the other FMU ends as usual
+        calls.clear()
+        assert sim.run(run).status == "OK"
+        assert [f for who, f in calls if who == "controller"][0] == "fmi2Reset"
+
+
+def test_after_a_dostep_discard_the_master_asks_and_terminates_as_before(tmp_path: Path):
+    fmu, run = _own_controller(tmp_path)
+    calls: list[tuple[str, str]] = []
+    with Simulator(native=False) as sim:
+        _recorded(sim, run, calls, {"steps": 3, "status": 2})
+        assert sim.run(run).status == "Discard"
+        assert _after_failure(calls, "controller") == ["fmi2GetBooleanStatus", "fmi2Terminate"]
+
+
+def test_after_a_dostep_fatal_no_instance_of_that_fmu_is_called_again(tmp_path: Path):
+    from cosim.fmu import Unusable
+    fmu, run = _own_controller(tmp_path)
+    calls: list[tuple[str, str]] = []
+    sim = Simulator(native=False)
+    _recorded(sim, run, calls, {"steps": 3, "status": 4})
+    result = sim.run(run)
+    assert result.status == "Fatal" and result.failed == "controller"
+    assert _after_failure(calls, "controller") == []
+    assert "fmi2Terminate" in _after_failure(calls, "plant")
+    with pytest.raises(Unusable, match=rf"^{re.escape(str(fmu))}: an instance of it returned Fatal earlier in this "
+                                       rf"process, .* \(fmi2Reset not called\): run it in a new process"):
+        sim.run(run)
+    sim.close()
+    assert _after_failure(calls, "controller") == []   # not even fmi2FreeInstance
+    assert ("plant", "fmi2FreeInstance") in calls
+    with Simulator(native=False) as other, pytest.raises(Unusable, match=r"\(fmi2Instantiate not called\)"):
+        other.fmus(run.system)
