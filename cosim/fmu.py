@@ -14,13 +14,14 @@ import atexit
 import ctypes
 import functools
 import os
+import re
 import shutil
 import tempfile
 import zipfile
 from pathlib import Path
 from typing import Any, Callable
 
-from . import interface
+from . import archive as archive_, interface
 from .fmi2_abi import (CO_SIMULATION_FUNCTIONS, SIGNATURES, fmi2CallbackAllocateMemory, fmi2CallbackFreeMemory,
                        fmi2CallbackFunctions, fmi2CallbackLogger, fmi2CoSimulation, fmi2Terminated)
 from .interface import Variable
@@ -28,7 +29,7 @@ from .errors import ScenarioError
 from .locate import HOW_TO_BUILD, build_dir
 
 STATUS_NAMES = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
+OK, WARNING, DISCARD, ERROR, FATAL = 0, 1, 2, 3, 4
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_FMU_DIR = build_dir() / "fmus"     # see cosim.locate: COSIM_BUILD_DIR, the package's copy, build/
@@ -41,6 +42,21 @@ class FMUError(RuntimeError):
         self.instance, self.function, self.status, self.messages = instance, function, status, messages
         said = " ".join(messages) if messages else "(the FMU logged no message)"
         super().__init__(f"{instance}: {function} returned {STATUS_NAMES[status]}: {said}")
+
+
+class Unusable(FMUError):
+    """A call to an FMU an instance of which returned Fatal in this process: the FMI standard allows no call
+    to any of its instances after that (the computations of all of them are corrupted), a new one included."""
+
+    def __init__(self, fmu: Any, function: str):
+        RuntimeError.__init__(self, f"{fmu.path}: an instance of it returned Fatal earlier in this process, after "
+                                    f"which the FMI standard allows no call to any of its instances ({function} "
+                                    f"not called): run it in a new process")
+        self.instance, self.function, self.status, self.messages = fmu.name, function, FATAL, [str(self)]
+
+
+# The binaries of the FMUs one instance of which returned Fatal in this process (see Unusable).
+_FATAL: set[str] = set()
 
 
 # Each instance's messages go to its own list. The logger is cosimLogger of
@@ -92,6 +108,7 @@ def _native_logger() -> int | None:
     return ctypes.cast(ctypes.CDLL(str(NATIVE_LIBRARY)).cosimLogger, ctypes.c_void_p).value
 
 
+C_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")   # what a modelIdentifier must be
 PLATFORM = "linux64"   # the FMI 2.0 binaries' folder (cosim.fmu3.PLATFORM: FMI 3.0's)
 
 
@@ -128,11 +145,20 @@ def _extracted(path: str, mtime_ns: int) -> str:
     del mtime_ns  # part of the cache key only
     target = tempfile.mkdtemp(prefix=f"{Path(path).stem}-", dir=_extraction_folder())
     wanted = ("resources/", "binaries/")
-    with zipfile.ZipFile(path) as archive:
+    try:
+        opened = zipfile.ZipFile(path)
+    except archive_.DAMAGE:
+        raise ScenarioError(archive_.unreadable(path)) from None
+    with opened as archive:
         names = archive.namelist()
         for name in names:
             _check_member(path, name)
-        archive.extractall(target, members=[n for n in names if n == "modelDescription.xml" or n.startswith(wanted)])
+        for name in names:   # one by one, so that a damaged member is named
+            if name == "modelDescription.xml" or name.startswith(wanted):
+                try:
+                    archive.extract(name, target)
+                except archive_.DAMAGE as error:
+                    raise ScenarioError(archive_.damaged(path, name, error)) from None
     return target
 
 
@@ -167,7 +193,17 @@ def fmu_path(name: str, fmu_dir: Path | None = None) -> Path:
 
 
 def shared_library(path: Path, unzipdir: str, platform: str, identifier: str) -> str:
-    """The FMU's binary for this machine; a user's FMU without one is refused naming it and what it has."""
+    """The FMU's binary for this machine; a user's FMU without one is refused naming it and what it has,
+    and so is a modelIdentifier that is not a C name (the standard's rule: it prefixes the FMU's functions
+    and names its binary, which must be binaries/PLATFORM/<modelIdentifier>.so inside the archive, not
+    a path elsewhere)."""
+    if not identifier:
+        raise ScenarioError(f"{path}: no CoSimulation element with a modelIdentifier in its modelDescription.xml: "
+                            f"not a Co-Simulation FMU")
+    if not C_NAME.fullmatch(identifier):
+        raise ScenarioError(f"{path}: modelIdentifier {identifier!r} is not a C name (letters, digits and _, not "
+                            f"starting with a digit), as the FMI standard requires: it names the binary "
+                            f"binaries/{platform}/<modelIdentifier>.so inside the archive")
     library = os.path.join(unzipdir, "binaries", platform, identifier + ".so")
     if not os.path.isfile(library):
         folder = os.path.join(unzipdir, "binaries")
@@ -176,6 +212,30 @@ def shared_library(path: Path, unzipdir: str, platform: str, identifier: str) ->
         raise ScenarioError(f"{path}: no {platform} binary (binaries/{platform}/{identifier}.so), which this "
                             f"machine needs; {has}")
     return library
+
+
+# The FMUs declaring canBeInstantiatedOnlyOncePerProcess that have an instance in this process: their
+# binary's path -> that instance's name. The flag is about the process (the FMU's library is loaded once
+# for all of it), so this bookkeeping is too.
+_ONLY_INSTANCE: dict[str, str] = {}
+
+
+def claim_instance(fmu: Any) -> None:
+    """Refuse a second instance of an FMU that may be instantiated only once per process."""
+    if not fmu.interface.once_per_process:
+        return
+    other = _ONLY_INSTANCE.get(fmu.library_path)
+    if other is not None:
+        raise ScenarioError(f"{fmu.path}: declares canBeInstantiatedOnlyOncePerProcess and already has an instance "
+                            f"in this process ({other!r}), so it cannot also be {fmu.name!r}: use it in one "
+                            f"component, and close (Simulator.close) the simulator that holds it before another "
+                            f"uses it")
+    _ONLY_INSTANCE[fmu.library_path] = fmu.name
+
+
+def release_instance(fmu: Any) -> None:
+    if fmu.interface.once_per_process and _ONLY_INSTANCE.get(fmu.library_path) == fmu.name:
+        del _ONLY_INSTANCE[fmu.library_path]
 
 
 def open_library(path: Path, unzipdir: str, library_path: str) -> ctypes.CDLL:
@@ -227,8 +287,14 @@ class FMU:
         identifier = self.interface.model_identifier
         self.library_path = shared_library(self.path, self.unzipdir, PLATFORM, identifier)
         self.raw = Fmi2Functions(open_library(self.path, self.unzipdir, self.library_path))
+        self.check_usable("fmi2Instantiate")
+        claim_instance(self)
         self._callbacks = self._make_callbacks()
-        self.component = self._instantiate()
+        try:
+            self.component = self._instantiate()
+        except ScenarioError:
+            release_instance(self)
+            raise
 
     def _instantiate(self) -> int:
         """fmi2Instantiate as fmpy's FMU2Slave.instantiate called it for cosim: the resources folder's
@@ -269,6 +335,7 @@ class FMU:
     def check(self, function: str, status: int) -> int:
         """Raise FMUError with the FMU's messages if status is worse than Warning."""
         if status > WARNING:
+            self.failed(status)
             raise FMUError(self.name, function, status, self.take_messages())
         return status
 
@@ -277,7 +344,22 @@ class FMU:
 
     # ---- life cycle
 
+    @property
+    def usable(self) -> bool:
+        """False once an instance of this FMU returned Fatal in this process: nothing may call it then."""
+        return self.library_path not in _FATAL
+
+    def check_usable(self, function: str) -> None:
+        if not self.usable:
+            raise Unusable(self, function)
+
+    def failed(self, status: int) -> None:
+        """A call of this instance returned status (worse than Warning): Fatal makes its FMU unusable."""
+        if status == FATAL:
+            _FATAL.add(self.library_path)
+
     def reset(self) -> None:
+        self.check_usable("fmi2Reset")
         self.take_messages()
         self.call("fmi2Reset")
 
@@ -288,8 +370,12 @@ class FMU:
     def exit_initialization(self) -> None:
         self.call("fmi2ExitInitializationMode")
 
-    def terminated(self) -> bool:
-        """fmi2GetBooleanStatus(fmi2Terminated): the FMU says it cannot go on (e.g. the plant past Assumption 1)."""
+    def terminated(self, status: int) -> bool:
+        """fmi2GetBooleanStatus(fmi2Terminated) after a doStep that returned status: the FMU says it cannot go
+        on (e.g. the plant past Assumption 1). Asked after a Discard only: FMI 2.0 allows the call in its
+        state stepFailed, not in the states Error and Fatal."""
+        if status != DISCARD:
+            return False
         value = ctypes.c_int(0)
         status = self.raw["fmi2GetBooleanStatus"](self.component, fmi2Terminated, ctypes.byref(value))
         return status <= WARNING and bool(value.value)
@@ -325,9 +411,11 @@ class FMU:
         """fmi2FreeInstance. The library stays loaded for the process, as it did on fmpy (whose dlclose
         dropped one of two references): other instances of the same file share it."""
         if self.component is not None:
-            self.raw["fmi2FreeInstance"](self.component)
+            if self.usable:   # after Fatal the instance is left as it is: FMI allows not even this call
+                self.raw["fmi2FreeInstance"](self.component)
             self.component = None
             _LOG_SINKS.pop(self._sink_key, None)
+            release_instance(self)
 
     # ---- values by name
 

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from . import archive as archive_
+
 TYPES = ("Real", "Integer", "Boolean")   # the FMI 2.0 types the project's FMUs use (no String, no Enumeration)
 
 
@@ -76,6 +78,7 @@ class Interface:
     variables: dict[str, Variable]                     # by name, in document order
     dependencies: dict[str, tuple[str, ...] | None]    # output -> inputs it depends on (None: on all of them)
     units: tuple[Unit, ...]
+    once_per_process: bool = False   # CoSimulation/@canBeInstantiatedOnlyOncePerProcess
 
     def variable(self, name: str) -> Variable:
         try:
@@ -147,10 +150,16 @@ def _xml_text(path: Path) -> bytes:
     if path.suffix == ".xml":
         return path.read_bytes()
     try:
-        with zipfile.ZipFile(path) as archive:
+        archive = zipfile.ZipFile(path)
+    except archive_.DAMAGE:
+        raise InterfaceError(archive_.unreadable(path)) from None
+    with archive:
+        try:
             return archive.read("modelDescription.xml")
-    except (zipfile.BadZipFile, KeyError):
-        raise InterfaceError(f"{path}: not an FMU (no modelDescription.xml in a zip archive)") from None
+        except KeyError:
+            raise InterfaceError(f"{path}: not an FMU (no modelDescription.xml in its zip archive)") from None
+        except archive_.DAMAGE as error:
+            raise InterfaceError(archive_.damaged(path, "modelDescription.xml", error)) from None
 
 
 def _parse(path: Path, xml: bytes) -> Interface:
@@ -179,7 +188,12 @@ def _parse(path: Path, xml: bytes) -> Interface:
     units = tuple(_unit(u) for u in root.iterfind("UnitDefinitions/Unit"))
     return Interface(path, root.get("modelName", ""), cs.get("modelIdentifier", "") if cs is not None else "",
                      root.get("guid", ""), root.get("description", ""), root.get("fmiVersion", ""),
-                     variables, dependencies, units)
+                     variables, dependencies, units, once_per_process(cs))
+
+
+def once_per_process(cs: ET.Element | None) -> bool:
+    """canBeInstantiatedOnlyOncePerProcess of a CoSimulation element (FMI 2.0 and 3.0; false by default)."""
+    return cs is not None and cs.get("canBeInstantiatedOnlyOncePerProcess", "false") in ("true", "1")
 
 
 def _variable(path: Path, index: int, sv: ET.Element) -> Variable:
