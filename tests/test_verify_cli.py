@@ -175,21 +175,60 @@ def test_a_step_gust_fails_assumption_2_in_the_table_and_in_verify_json(tmp_path
     assert [c["holds"] for c in report["beta"]] == [True, False, True, True]
 
 
-def test_a_1_cos_gust_keeps_assumption_2_and_leaves_19_unestablished(tmp_path: Path):
-    """A 1-cos gust keeps d, d_dot, d_ddot bounded (Assumption 2 holds, and the table says why), but the
-    bounds of (15) are over the sinusoids only: (19) cannot be established in its channel, exit 1."""
+def test_a_large_1_cos_gust_keeps_assumption_2_and_fails_19_in_its_channel(tmp_path: Path):
+    """A 1-cos gust keeps d, d_dot, d_ddot bounded (Assumption 2 holds, and the table says why); zeta_Nd and
+    zeta_Nddot add its sup |d_dot| = |A| pi / T, sup |d_ddot| = 2 pi^2 |A| / T^2. A = 1 over 0.5 s: 6.28 and
+    79: (19) fails in theta, and soundly so: even the sampled rhs (a lower bound) is above beta."""
     out = verify(str(SCENARIOS / "smooth-disturbance.toml"), "--set", "simulation.stop_time=2",
                  "--set", "plant.gust_cos_start[3]=1", "--set", "plant.gust_cos_duration[3]=0.5",
                  "--set", "plant.gust_cos_amp[3]=1", "--out", str(tmp_path))
     assert out.returncode == 1, out.stdout + out.stderr
     assert _condition(out.stdout, "Assumption 2") == (
         "Assumption 2      holds: d is a sum of sinusoids plus 1-cos gusts in theta: bounded, with bounded "
-        "derivatives; a 1-cos gust keeps d, d_dot and d_ddot bounded: only d_ddot jumps, at its start and end")
+        "derivatives; a 1-cos gust keeps d, d_dot and d_ddot bounded: only d_ddot jumps, at its start and end; "
+        "zeta_Nd and zeta_Nddot add its sup |d_dot| = |A| pi / T and sup |d_ddot| = 2 pi^2 |A| / T^2")
     report = json.loads((tmp_path / "verify.json").read_text())
     assert [c["holds"] for c in report["beta"]] == [True, True, False, True]
-    assert report["beta"][2]["reason"] == (
-        "cannot be established: not computed: zeta_Nd and zeta_Nddot are bounded over the sum of sinusoids only, "
-        "without the 1-cos gusts (Assumption 2 holds with them), so (19) is not established with them")
+    theta = report["beta"][2]
+    assert theta["reason"] is None and theta["rhs_sampled"] > theta["beta"]
+    plain = json.loads(_verify_json(tmp_path / "plain", "simulation.stop_time=2"))["bounds"][2]
+    gusty = report["bounds"][2]
+    assert gusty["zeta_Nd"]["upper"] == pytest.approx(plain["zeta_Nd"]["upper"] + np.pi / 0.5, rel=1e-14)
+    assert gusty["zeta_Nd_dot"]["upper"] == pytest.approx(plain["zeta_Nd_dot"]["upper"] + 2 * np.pi ** 2 / 0.25,
+                                                          rel=1e-14)
+    assert gusty["zeta_Nd"]["lower"] <= gusty["zeta_Nd"]["upper"]
+
+
+def _verify_json(out: Path, *overrides: str) -> str:
+    sets = [a for o in overrides for a in ("--set", o)]
+    done = verify(str(SCENARIOS / "smooth-disturbance.toml"), *sets, "--out", str(out))
+    assert done.returncode == 0, done.stdout + done.stderr
+    return (out / "verify.json").read_text()
+
+
+def test_a_small_1_cos_gust_establishes_19_with_its_closed_form_bounds(tmp_path: Path):
+    """The reviewer's case: amplitude 0.01 over 10 s in phi of paper-noise-free: sup |d_dot| = 0.00314,
+    sup |d_ddot| = 0.00197, rhs (19) = 0.0113 < beta 1: (19) holds, exit 0 (it said FAILS before)."""
+    out = verify(str(SCENARIOS / "paper-noise-free.toml"), "--set", "plant.gust_cos_amp[2]=0.01",
+                 "--set", "plant.gust_cos_duration[2]=10", "--set", "plant.gust_cos_start[2]=5", "--out", str(tmp_path))
+    assert out.returncode == 0, out.stdout + out.stderr
+    report = json.loads((tmp_path / "verify.json").read_text())
+    phi = report["beta"][1]
+    assert phi["holds"] and 0.0110 < phi["rhs"] < 0.0116 and report["euclidean"]["holds"]
+    assert report["bounds"][1]["zeta_Nd"]["upper"] > 0.01 * np.pi / 10
+
+
+def test_a_step_gust_over_before_the_run_is_off(tmp_path: Path):
+    """On over [-5 s, -4 s): the plant's stepGust is 0 for every t >= 0, so d is the sinusoids alone and
+    Assumption 2 holds (it failed before)."""
+    out = verify(str(SCENARIOS / "paper-noise-free.toml"), "--set", "plant.gust_step_amp[1]=1",
+                 "--set", "plant.gust_step_duration[1]=1", "--set", "plant.gust_step_start[1]=-5", "--out", str(tmp_path))
+    assert out.returncode == 0, out.stdout + out.stderr
+    report = json.loads((tmp_path / "verify.json").read_text())
+    assert report["disturbance"] == [] and report["bounds"][0]["zeta_Nd"] is not None
+    assert disturbance.terms({"gust_step_amp[1]": 1, "gust_step_duration[1]": 1, "gust_step_start[1]": -5}, 0.0) == []
+    assert [t.channels for t in disturbance.terms({"gust_step_amp[1]": 1, "gust_step_duration[1]": 1,
+                                                   "gust_step_start[1]": -5}, -4.5)] == [("z",)]
 
 
 def test_a_gust_is_on_for_verify_exactly_when_it_is_on_in_the_plant():

@@ -156,6 +156,7 @@ class Condition:
     status: str                 # HOLDS, FAILS, ON_RUN_ONLY, NOT_CHECKED
     detail: str
     decides: bool = True
+    doubt: str | None = None    # a nearly identical case fails: the verdict must not read as all clear
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -402,7 +403,7 @@ class NdBounds:
 
 
 def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
-              grid: np.ndarray | None = None) -> NdBounds:
+              grid: np.ndarray | None = None, start_time: float = 0.0) -> NdBounds:
     """zeta_Nd, zeta_Nd_dot per channel and for the Euclidean norm, each [sampled max, guaranteed upper bound]
     over bound_window() (or over the given grid's span).
 
@@ -413,7 +414,7 @@ def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
     gets no number, with the reason: no bound exists, or this one is not computed.
     """
     window = bound_window(plant, controller, horizon) if grid is None else float(grid[-1] - grid[0])
-    terms = disturbance.terms(plant)
+    terms = disturbance.terms(plant, start_time)
     if _reference_from_inputs(controller):
         reason = "the reference comes from the controller's inputs (reference = 1): its derivatives are unknown here"
         return NdBounds([ChannelBound(c, None, None, reason) for c in sym.CHANNELS],
@@ -423,13 +424,40 @@ def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
     reasons = disturbance.channel_reasons(terms)
     first = enclose_nd(args, t[:-1], t[1:])
     sup = lambda signal: sup_bound(signal, args, t, first)   # noqa: E731
+    gust = _CosGust(plant, controller, t, start_time)
     out = [ChannelBound(c, None, None, reasons[i]) if reasons[i] else
-           ChannelBound(c, sup(channel_signal(0, i)), sup(channel_signal(1, i))) for i, c in enumerate(sym.CHANNELS)]
+           ChannelBound(c, gust.channel(sup(channel_signal(0, i)), 0, i), gust.channel(sup(channel_signal(1, i)), 1, i))
+           for i, c in enumerate(sym.CHANNELS)]
     if any(reasons):
         euclid_reason = "; ".join(dict.fromkeys(r for r in reasons if r))
         return NdBounds(out, ChannelBound(EUCLIDEAN, None, None, euclid_reason), window, terms)
-    euclid = ChannelBound(EUCLIDEAN, sup(euclidean_signal(0)), sup(euclidean_signal(1)))
+    euclid = ChannelBound(EUCLIDEAN, gust.euclidean(sup(euclidean_signal(0)), 0),
+                          gust.euclidean(sup(euclidean_signal(1)), 1))
     return NdBounds(out, euclid, window, terms)
+
+
+class _CosGust:
+    """A 1-cos gust's share of Nd and Nd_dot (cosim.theory.disturbance): the bound is the sinusoids' bound
+    plus the gust's closed-form sup (triangle inequality), the lower value the sampled max of the sum."""
+
+    def __init__(self, plant: Values, controller: Values, t: np.ndarray, start_time: float):
+        self.sups = disturbance.cos_gust_sup(plant, start_time)
+        self.on = bool(np.any(self.sups[0] > 0))
+        if self.on:
+            rates = disturbance.cos_gust_rates(plant, t, start_time)
+            self.sampled = [nd + g for nd, g in zip(nd_samples(plant, controller, t), rates)]
+
+    def channel(self, s: Sup, which: int, i: int) -> Sup:
+        if not self.on or self.sups[which][i] == 0:
+            return s
+        upper = float(np.nextafter(s.upper + self.sups[which][i], math.inf))
+        return Sup(float(np.max(np.abs(self.sampled[which][:, i]))), upper)
+
+    def euclidean(self, s: Sup, which: int) -> Sup:
+        if not self.on:
+            return s
+        upper = float(np.nextafter(s.upper + np.linalg.norm(self.sups[which]) * (1 + 1e-12), math.inf))
+        return Sup(float(np.max(np.linalg.norm(self.sampled[which], axis=1))), upper)
 
 
 def _reference_from_inputs(controller: Values) -> bool:
@@ -527,8 +555,8 @@ def _assumption_3(t: np.ndarray, controller: Values, x_d: np.ndarray | None,
 
 # ----------------------------------------------------------------- the verdict's conditions
 
-K1_NOT_CHECKED = ("the paper gives no threshold: it depends on rho of (15) and lambda_s, which are not "
-                  "computed; the simulation shows the gains at work, it does not prove them large enough")
+K1_NOT_CHECKED = ("(32) is sufficient only: where its threshold is not met or not computed, k1 is not "
+                  "established large enough, and the simulation shows the gains at work, it does not prove them")
 W0_NOT_CHECKED = ("S is defined through rho^-1 of (15), which is not computed; the paper gives no set to "
                   "check w(0) against")
 
@@ -570,11 +598,18 @@ def conditions(report: Report) -> list[Condition]:
 
 
 def k1_condition(checks: Sequence[k1_gain.ChannelGain]) -> Condition:
-    """Fails where the necessary condition on k1 fails (cosim.theory.k1); else not checked, saying where it held."""
+    """Fails where no k1 the proof admits can be the given one (lambda0 <= 0, or the necessary condition
+    where it is derived: cosim.theory.k1); holds where (32)'s explicit threshold is met in every channel;
+    else not checked (not established), with the thresholds, and a doubt where the necessary condition
+    fails outside its derivation."""
     failed = k1_gain.failures(checks)
     if failed:
         return Condition("k1 large enough", FAILS, failed)
-    return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.passed(checks)}; {K1_NOT_CHECKED}", False)
+    if k1_gain.established(checks):
+        return Condition("k1 large enough", HOLDS, k1_gain.summary(checks))
+    doubt = k1_gain.doubts(checks)
+    return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.summary(checks)}; {K1_NOT_CHECKED}"
+                     + (f"; doubt: {doubt}" if doubt else ""), False, doubt)
 
 
 def mismatch_text(e: Epsilon) -> str:
@@ -593,18 +628,17 @@ def _assumption(a: AssumptionCheck) -> Condition:
 def verify(plant: Values, controller: Values, horizon: float = 40.0,
            t: np.ndarray | None = None, x: np.ndarray | None = None,
            x_d: np.ndarray | None = None, x_d_dot: np.ndarray | None = None,
-           reading: str = READING_CHANNEL) -> Report:
+           reading: str = READING_CHANNEL, start_time: float = 0.0) -> Report:
     """Theorem 1's conditions for one scenario; pass a simulated run (t, x) to add Assumptions 1 and 3.
 
     reading chooses which reading of (19)'s norms decides (READINGS); the other is reported.
-    k1 "large enough" and w(0) in S have no computable threshold in the paper (they depend
-    on the unknown rho of (15)), so they are listed as not checked, except that k1 fails where its
-    necessary condition (cosim.theory.k1) fails.
+    k1 "large enough" and w(0) in S depend on rho of (15), which the paper does not give: w(0) is not
+    checked, and k1 is what cosim.theory.k1 derives from (32) and from its necessary condition.
     """
     if reading not in READINGS:
         raise ValueError(f"reading {reading!r}: must be one of {', '.join(READINGS)}")
     epsilon = epsilon_of_loop(plant, controller)
-    nd = nd_bounds(plant, controller, horizon)
+    nd = nd_bounds(plant, controller, horizon, start_time=start_time)
     checks = beta_condition(nd.channels, epsilon, controller)
     euclid = euclidean_condition(nd.euclidean, epsilon, controller)
     assumptions = check_assumptions(t, x, controller, x_d, x_d_dot) if t is not None and x is not None else []

@@ -78,7 +78,7 @@ def verify_scenario(scenario: Scenario, simulator: Simulator | None = None,
     plant, controller = result.parameters["plant"], result.parameters["controller"]   # the FMUs' own values
     external = controller["reference"] == 1
     report = theorem.verify(plant, controller, scenario.stop_time - scenario.start_time, t, x,
-                            x_d if external else None, x_d_dot if external else None, reading)
+                            x_d if external else None, x_d_dot if external else None, reading, scenario.start_time)
     if plant_left_the_model(result):
         # The plant keeps its last valid state, so the rows never show the violation: its Discard does.
         report = replace(report, assumptions=[
@@ -169,7 +169,11 @@ def verdict(v: Verification) -> str:
     other_text = (f"Euclidean as written: {'holds' if other.holds else 'fails'}"
                   + (f", rhs {number(other.rhs)} vs beta {other.beta:g}" if other.rhs is not None else "")
                   if other else f"per channel: {'holds' if all(c.holds for c in r.beta) else 'fails'}")
-    if v.holds:
+    doubts = [f"{c.name}: {c.doubt}" for c in r.conditions if c.doubt]
+    if v.holds and doubts:
+        head = (f"no checked condition fails, with (19) read {r.reading} ({other_text}), but the verdict is not robust: "
+                + "; ".join(doubts))
+    elif v.holds:
         head = f"every checked condition holds, with (19) read {r.reading} ({other_text})"
     else:
         failed = [c.channel for c in (r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]) if not c.holds]
