@@ -407,3 +407,23 @@ def test_a_system_without_a_plant_or_controller_instance_is_outside_the_theorem(
         "the system has no component named plant or controller (components: loop): verify checks the instances "
         "named plant and controller, so none of Theorem 1's conditions was checked.")
     assert loop.missing_role(paper_system()) is None
+
+
+def test_the_1_cos_gust_bounds_are_those_of_the_plants_gust():
+    """The plant FMU's d_phi (cosGust in fmu/plant/model.c) over a run: its differences are
+    disturbance.cos_gust_rates, and their sups reach the closed forms |A| pi / T and 2 pi^2 |A| / T^2."""
+    gust = ["simulation.stop_time=10", "plant.gust_cos_amp[2]=-0.5", "plant.gust_cos_duration[2]=2",
+            "plant.gust_cos_start[2]=5"]
+    with Simulator() as sim:
+        run = sim.run(load_scenario(SCENARIOS / "paper-noise-free.toml", gust))
+    t, d = run.time, run.column("plant.d[2]")
+    d_dot, d_ddot = (a[:, 1] for a in disturbance.cos_gust_rates(run.parameters["plant"], t))
+    sup_dot, sup_ddot = (a[1] for a in disturbance.cos_gust_sup(run.parameters["plant"]))
+    assert (sup_dot, sup_ddot) == pytest.approx((0.5 * np.pi / 2, 2 * np.pi ** 2 * 0.5 / 4), rel=1e-15)
+    inside = (t > 5.01) & (t < 6.99)                    # away from the kinks at the gust's ends
+    h = t[1] - t[0]
+    assert np.max(np.abs(np.gradient(d, t) - d_dot)[inside]) < 1e-5
+    assert np.max(np.abs(np.gradient(np.gradient(d, t), t) - d_ddot)[inside]) < 1e-3
+    assert sup_dot * (1 - h) <= np.max(np.abs(np.gradient(d, t))) <= sup_dot * (1 + 1e-6)
+    assert np.max(np.abs(d_ddot)) <= sup_ddot and np.max(np.abs(d_ddot)) > sup_ddot * (1 - 1e-6)
+    assert np.all(d[t <= 5] == 0) and np.all(d[t >= 7] == 0)
