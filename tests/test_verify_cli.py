@@ -427,3 +427,17 @@ def test_the_1_cos_gust_bounds_are_those_of_the_plants_gust():
     assert sup_dot * (1 - h) <= np.max(np.abs(np.gradient(d, t))) <= sup_dot * (1 + 1e-6)
     assert np.max(np.abs(d_ddot)) <= sup_ddot and np.max(np.abs(d_ddot)) > sup_ddot * (1 - 1e-6)
     assert np.all(d[t <= 5] == 0) and np.all(d[t >= 7] == 0)
+
+
+def test_beta_between_the_sampled_rhs_and_the_bound_is_not_established(tmp_path: Path):
+    """A = 0.5 over 2 s in phi: the sampled rhs (the sum sampled, a lower bound) 6.483, the bound 6.507: beta
+    6.5 is neither shown to hold nor to fail, and verify says 'not established' (still exit 1: (19) unproven)."""
+    out = verify(str(SCENARIOS / "paper-noise-free.toml"), "--set", "plant.gust_cos_amp[2]=0.5",
+                 "--set", "plant.gust_cos_duration[2]=2", "--set", "plant.gust_cos_start[2]=5",
+                 "--set", "controller.beta[2]=6.5", "--out", str(tmp_path))
+    assert out.returncode == 1, out.stdout + out.stderr
+    phi = json.loads((tmp_path / "verify.json").read_text())["beta"][1]
+    assert phi["rhs_sampled"] < 6.5 <= phi["rhs"] and not phi["holds"]
+    assert phi["reason"].startswith("not established: beta 6.5 lies between the sampled rhs 6.483")
+    assert "verdict: FAILS: (19) (per-channel) is not established in phi [" in out.stdout
+    assert "does not hold in phi" not in out.stdout

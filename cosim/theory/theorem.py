@@ -62,6 +62,7 @@ READING_CHANNEL, READING_EUCLIDEAN = "per-channel", "euclidean"
 READINGS = (READING_CHANNEL, READING_EUCLIDEAN)
 EUCLIDEAN = "|.|_2"
 HOLDS, FAILS, NOT_CHECKED = "holds", "fails", "not checked"
+NOT_ESTABLISHED = "not established"     # (19) in a channel where beta is between the sampled rhs and the bound
 ON_RUN_ONLY = "holds on [0, T] only; fails as t -> infinity"
 
 
@@ -478,8 +479,10 @@ def _check(bound: ChannelBound, beta: float, alpha2: float, divisor: float, **ex
         reason = bound.reason or "no eps in (0, 1): 1 - eps would be <= 0"
         return BetaCheck(bound.channel, beta, alpha2, divisor, None, None, None, False,
                          "cannot be established: " + reason, **extra)
-    return BetaCheck(bound.channel, beta, alpha2, divisor, rhs, _rhs(bound, alpha2, divisor, "lower"),
-                     beta - rhs, bool(beta > rhs), **extra)
+    sampled = _rhs(bound, alpha2, divisor, "lower")
+    reason = (f"{NOT_ESTABLISHED}: beta {beta:g} lies between the sampled rhs {sampled:.4g} (a lower bound of the "
+              f"true rhs) and its bound {rhs:.4g}" if sampled < beta <= rhs else None)
+    return BetaCheck(bound.channel, beta, alpha2, divisor, rhs, sampled, beta - rhs, bool(beta > rhs), reason, **extra)
 
 
 def beta_condition(bounds: Sequence[ChannelBound], epsilon: Epsilon, controller: Values) -> list[BetaCheck]:

@@ -128,7 +128,9 @@ def _beta_rows(checks: list[theorem.BetaCheck], bounds: list[theorem.ChannelBoun
     for bound, check in zip(bounds, checks):
         if check.reason and check.reason not in reasons:
             reasons.append(check.reason)
-        verdict = "holds" if check.holds else "FAILS" + (f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
+        open_ = (check.reason or "").startswith(theorem.NOT_ESTABLISHED)
+        verdict = "holds" if check.holds else ("not established" if open_ else "FAILS") + (
+            f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
         rows.append([check.channel, _sup(bound.zeta_Nd), _sup(bound.zeta_Nd_dot), number(check.lower_gain),
                      f"{check.alpha2:g}", number(check.rhs), number(check.rhs_sampled), f"{check.beta:g}",
                      number(check.margin), verdict])
@@ -176,9 +178,12 @@ def verdict(v: Verification) -> str:
     elif v.holds:
         head = f"every checked condition holds, with (19) read {r.reading} ({other_text})"
     else:
-        failed = [c.channel for c in (r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]) if not c.holds]
+        deciding = r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]
+        open_ = [c.channel for c in deciding if not c.holds and (c.reason or "").startswith(theorem.NOT_ESTABLISHED)]
+        failed = [c.channel for c in deciding if not c.holds and c.channel not in open_]
         others = [f for f in v.failures if not f.startswith("(19)")]
         head = "FAILS: " + " ".join(([f"(19) ({r.reading}) does not hold in {', '.join(failed)}."] if failed else [])
+                                    + ([f"(19) ({r.reading}) is not established in {', '.join(open_)}."] if open_ else [])
                                     + others).rstrip(".") + f" [{other_text}]"
     partial = [c.name for c in r.conditions if c.status == theorem.ON_RUN_ONLY]
     tail = f"; not checked: {', '.join(r.not_checked)}"
