@@ -8,10 +8,13 @@ modelDescription names -> values, this module computes
   without mismatch);
 - epsilon of Assumption 4 from that Delta_g, both ways the paper can be read (SPEC section 3);
 - zeta_Nd and zeta_Nd_dot, the bounds of Eq. (15) on Nd of Eq. (13), over the
-  controller's parametric reference and the plant's smooth disturbance, each as
+  controller's parametric reference and the plant's smooth disturbance (sinusoids, plus a
+  1-cos gust's closed-form sups), each as
   [sampled maximum, guaranteed upper bound] over the window, per channel and
   for the Euclidean norm of the 4-vector;
 - the gain condition (19) in both readings of its norms;
+- what (32) says about k1 (cosim.theory.k1): lambda0, the threshold where f_i is constant,
+  the necessary condition b_i (k1_i + 1) >= alpha1_i;
 - Assumptions 1 and 3 over a simulated trajectory;
 - the list of Theorem 1's conditions, each holds / fails / holds on [0, T]
   only / not checked, which is what a verdict may claim.
@@ -411,8 +414,9 @@ def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
     With periodic terms a window of two slowest periods covers all t >= 0 when
     the periods are commensurate; when they are not, the sup over all t >= 0 is
     approached, not attained, and the bounds hold for every t in the window.
-    A channel with a term of d(t) other than the sinusoids (cosim.theory.disturbance: noise, gusts)
-    gets no number, with the reason: no bound exists, or this one is not computed.
+    A channel with a term of d(t) that breaks Assumption 2 (cosim.theory.disturbance: noise, step gusts)
+    gets no number, with the reason; a 1-cos gust adds its closed-form sups (_CosGust). start_time: when the
+    run starts, before which a gust that is over is off.
     """
     window = bound_window(plant, controller, horizon) if grid is None else float(grid[-1] - grid[0])
     terms = disturbance.terms(plant, start_time)
