@@ -143,6 +143,10 @@ def test_k1_above_every_threshold_holds_where_every_f_is_constant(tmp_path: Path
     out, report = verify(tmp_path, NOISE_FREE, inertia)
     assert k1_condition(report)["status"] == "holds", out.stdout
     assert [c["threshold"] for c in report["k1"]] == pytest.approx([5.625, 9.0, 9.0 / 1.4, 7.5], rel=1e-12)
+    # the thresholds are the per-channel proof's (eps0_i = b_i): with (19) read Euclidean they establish nothing
+    euclid = cosim("verify", NOISE_FREE, *sets(inertia), "--norm", "euclidean", "--out", str(tmp_path / "e"))
+    status = k1_condition(json.loads((tmp_path / "e" / "verify.json").read_text()))["status"]
+    assert status == "not checked", euclid.stdout
 
 
 def test_rho_bounds_the_casadi_n_tilde_where_f_is_constant():

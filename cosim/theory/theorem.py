@@ -599,20 +599,21 @@ def conditions(report: Report) -> list[Condition]:
     euclid = Condition(f"(19) {READING_EUCLIDEAN}", _status(report.euclidean.holds), _beta_detail([report.euclidean]),
                        report.reading == READING_EUCLIDEAN)
     out += [channel, euclid] if report.reading == READING_CHANNEL else [euclid, channel]
-    out.append(k1_condition(report.k1_checks))
+    out.append(k1_condition(report.k1_checks, report.reading))
     out.append(Condition("w(0) in S", NOT_CHECKED, W0_NOT_CHECKED, False))
     return out
 
 
-def k1_condition(checks: Sequence[k1_gain.ChannelGain]) -> Condition:
+def k1_condition(checks: Sequence[k1_gain.ChannelGain], reading: str = READING_CHANNEL) -> Condition:
     """Fails where no k1 the proof admits can be the given one (lambda0 <= 0, or the necessary condition
     where it is derived: cosim.theory.k1); holds where (32)'s explicit threshold is met in every channel;
     else not checked (not established), with the thresholds, and a doubt where the necessary condition
-    fails outside its derivation."""
+    fails outside its derivation. The thresholds are the per-channel proof's (eps0_i = b_i), so they
+    establish k1 only with (19) read per channel."""
     failed = k1_gain.failures(checks)
     if failed:
         return Condition("k1 large enough", FAILS, failed)
-    if k1_gain.established(checks):
+    if k1_gain.established(checks) and reading == READING_CHANNEL:
         return Condition("k1 large enough", HOLDS, k1_gain.summary(checks))
     doubt = k1_gain.doubts(checks)
     return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.summary(checks)}; {K1_NOT_CHECKED}"
