@@ -8,10 +8,13 @@ modelDescription names -> values, this module computes
   without mismatch);
 - epsilon of Assumption 4 from that Delta_g, both ways the paper can be read (SPEC section 3);
 - zeta_Nd and zeta_Nd_dot, the bounds of Eq. (15) on Nd of Eq. (13), over the
-  controller's parametric reference and the plant's smooth disturbance, each as
+  controller's parametric reference and the plant's smooth disturbance (sinusoids, plus a
+  1-cos gust's closed-form sups), each as
   [sampled maximum, guaranteed upper bound] over the window, per channel and
   for the Euclidean norm of the 4-vector;
 - the gain condition (19) in both readings of its norms;
+- what (32) says about k1 (cosim.theory.k1): lambda0, the threshold where f_i is constant,
+  the necessary condition b_i (k1_i + 1) >= alpha1_i;
 - Assumptions 1 and 3 over a simulated trajectory;
 - the list of Theorem 1's conditions, each holds / fails / holds on [0, T]
   only / not checked, which is what a verdict may claim.
@@ -62,6 +65,7 @@ READING_CHANNEL, READING_EUCLIDEAN = "per-channel", "euclidean"
 READINGS = (READING_CHANNEL, READING_EUCLIDEAN)
 EUCLIDEAN = "|.|_2"
 HOLDS, FAILS, NOT_CHECKED = "holds", "fails", "not checked"
+NOT_ESTABLISHED = "not established"     # (19) in a channel where beta is between the sampled rhs and the bound
 ON_RUN_ONLY = "holds on [0, T] only; fails as t -> infinity"
 
 
@@ -156,6 +160,7 @@ class Condition:
     status: str                 # HOLDS, FAILS, ON_RUN_ONLY, NOT_CHECKED
     detail: str
     decides: bool = True
+    doubt: str | None = None    # a nearly identical case fails: the verdict must not read as all clear
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -402,18 +407,19 @@ class NdBounds:
 
 
 def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
-              grid: np.ndarray | None = None) -> NdBounds:
+              grid: np.ndarray | None = None, start_time: float = 0.0) -> NdBounds:
     """zeta_Nd, zeta_Nd_dot per channel and for the Euclidean norm, each [sampled max, guaranteed upper bound]
     over bound_window() (or over the given grid's span).
 
     With periodic terms a window of two slowest periods covers all t >= 0 when
     the periods are commensurate; when they are not, the sup over all t >= 0 is
     approached, not attained, and the bounds hold for every t in the window.
-    A channel with a term of d(t) other than the sinusoids (cosim.theory.disturbance: noise, gusts)
-    gets no number, with the reason: no bound exists, or this one is not computed.
+    A channel with a term of d(t) that breaks Assumption 2 (cosim.theory.disturbance: noise, step gusts)
+    gets no number, with the reason; a 1-cos gust adds its closed-form sups (_CosGust). start_time: when the
+    run starts, before which a gust that is over is off.
     """
     window = bound_window(plant, controller, horizon) if grid is None else float(grid[-1] - grid[0])
-    terms = disturbance.terms(plant)
+    terms = disturbance.terms(plant, start_time)
     if _reference_from_inputs(controller):
         reason = "the reference comes from the controller's inputs (reference = 1): its derivatives are unknown here"
         return NdBounds([ChannelBound(c, None, None, reason) for c in sym.CHANNELS],
@@ -423,13 +429,40 @@ def nd_bounds(plant: Values, controller: Values, horizon: float = 40.0,
     reasons = disturbance.channel_reasons(terms)
     first = enclose_nd(args, t[:-1], t[1:])
     sup = lambda signal: sup_bound(signal, args, t, first)   # noqa: E731
+    gust = _CosGust(plant, controller, t, start_time)
     out = [ChannelBound(c, None, None, reasons[i]) if reasons[i] else
-           ChannelBound(c, sup(channel_signal(0, i)), sup(channel_signal(1, i))) for i, c in enumerate(sym.CHANNELS)]
+           ChannelBound(c, gust.channel(sup(channel_signal(0, i)), 0, i), gust.channel(sup(channel_signal(1, i)), 1, i))
+           for i, c in enumerate(sym.CHANNELS)]
     if any(reasons):
         euclid_reason = "; ".join(dict.fromkeys(r for r in reasons if r))
         return NdBounds(out, ChannelBound(EUCLIDEAN, None, None, euclid_reason), window, terms)
-    euclid = ChannelBound(EUCLIDEAN, sup(euclidean_signal(0)), sup(euclidean_signal(1)))
+    euclid = ChannelBound(EUCLIDEAN, gust.euclidean(sup(euclidean_signal(0)), 0),
+                          gust.euclidean(sup(euclidean_signal(1)), 1))
     return NdBounds(out, euclid, window, terms)
+
+
+class _CosGust:
+    """A 1-cos gust's share of Nd and Nd_dot (cosim.theory.disturbance): the bound is the sinusoids' bound
+    plus the gust's closed-form sup (triangle inequality), the lower value the sampled max of the sum."""
+
+    def __init__(self, plant: Values, controller: Values, t: np.ndarray, start_time: float):
+        self.sups = disturbance.cos_gust_sup(plant, start_time)
+        self.on = bool(np.any(self.sups[0] > 0))
+        if self.on:
+            rates = disturbance.cos_gust_rates(plant, t, start_time)
+            self.sampled = [nd + g for nd, g in zip(nd_samples(plant, controller, t), rates)]
+
+    def channel(self, s: Sup, which: int, i: int) -> Sup:
+        if not self.on or self.sups[which][i] == 0:
+            return s
+        upper = float(np.nextafter(s.upper + self.sups[which][i], math.inf))
+        return Sup(float(np.max(np.abs(self.sampled[which][:, i]))), upper)
+
+    def euclidean(self, s: Sup, which: int) -> Sup:
+        if not self.on:
+            return s
+        upper = float(np.nextafter(s.upper + np.linalg.norm(self.sups[which]) * (1 + 1e-12), math.inf))
+        return Sup(float(np.max(np.linalg.norm(self.sampled[which], axis=1))), upper)
 
 
 def _reference_from_inputs(controller: Values) -> bool:
@@ -450,8 +483,10 @@ def _check(bound: ChannelBound, beta: float, alpha2: float, divisor: float, **ex
         reason = bound.reason or "no eps in (0, 1): 1 - eps would be <= 0"
         return BetaCheck(bound.channel, beta, alpha2, divisor, None, None, None, False,
                          "cannot be established: " + reason, **extra)
-    return BetaCheck(bound.channel, beta, alpha2, divisor, rhs, _rhs(bound, alpha2, divisor, "lower"),
-                     beta - rhs, bool(beta > rhs), **extra)
+    sampled = _rhs(bound, alpha2, divisor, "lower")
+    reason = (f"{NOT_ESTABLISHED}: beta {beta:g} lies between the sampled rhs {sampled:.4g} (a lower bound of the "
+              f"true rhs) and its bound {rhs:.4g}" if sampled < beta <= rhs else None)
+    return BetaCheck(bound.channel, beta, alpha2, divisor, rhs, sampled, beta - rhs, bool(beta > rhs), reason, **extra)
 
 
 def beta_condition(bounds: Sequence[ChannelBound], epsilon: Epsilon, controller: Values) -> list[BetaCheck]:
@@ -527,8 +562,8 @@ def _assumption_3(t: np.ndarray, controller: Values, x_d: np.ndarray | None,
 
 # ----------------------------------------------------------------- the verdict's conditions
 
-K1_NOT_CHECKED = ("the paper gives no threshold: it depends on rho of (15) and lambda_s, which are not "
-                  "computed; the simulation shows the gains at work, it does not prove them large enough")
+K1_NOT_CHECKED = ("(32) is sufficient only: where its threshold is not met or not computed, k1 is not "
+                  "established large enough, and the simulation shows the gains at work, it does not prove them")
 W0_NOT_CHECKED = ("S is defined through rho^-1 of (15), which is not computed; the paper gives no set to "
                   "check w(0) against")
 
@@ -564,17 +599,25 @@ def conditions(report: Report) -> list[Condition]:
     euclid = Condition(f"(19) {READING_EUCLIDEAN}", _status(report.euclidean.holds), _beta_detail([report.euclidean]),
                        report.reading == READING_EUCLIDEAN)
     out += [channel, euclid] if report.reading == READING_CHANNEL else [euclid, channel]
-    out.append(k1_condition(report.k1_checks))
+    out.append(k1_condition(report.k1_checks, report.reading))
     out.append(Condition("w(0) in S", NOT_CHECKED, W0_NOT_CHECKED, False))
     return out
 
 
-def k1_condition(checks: Sequence[k1_gain.ChannelGain]) -> Condition:
-    """Fails where the necessary condition on k1 fails (cosim.theory.k1); else not checked, saying where it held."""
+def k1_condition(checks: Sequence[k1_gain.ChannelGain], reading: str = READING_CHANNEL) -> Condition:
+    """Fails where no k1 the proof admits can be the given one (lambda0 <= 0, or the necessary condition
+    where it is derived: cosim.theory.k1); holds where (32)'s explicit threshold is met in every channel;
+    else not checked (not established), with the thresholds, and a doubt where the necessary condition
+    fails outside its derivation. The thresholds are the per-channel proof's (eps0_i = b_i), so they
+    establish k1 only with (19) read per channel."""
     failed = k1_gain.failures(checks)
     if failed:
         return Condition("k1 large enough", FAILS, failed)
-    return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.passed(checks)}; {K1_NOT_CHECKED}", False)
+    if k1_gain.established(checks) and reading == READING_CHANNEL:
+        return Condition("k1 large enough", HOLDS, k1_gain.summary(checks))
+    doubt = k1_gain.doubts(checks)
+    return Condition("k1 large enough", NOT_CHECKED, f"{k1_gain.summary(checks)}; {K1_NOT_CHECKED}"
+                     + (f"; doubt: {doubt}" if doubt else ""), False, doubt)
 
 
 def mismatch_text(e: Epsilon) -> str:
@@ -593,18 +636,17 @@ def _assumption(a: AssumptionCheck) -> Condition:
 def verify(plant: Values, controller: Values, horizon: float = 40.0,
            t: np.ndarray | None = None, x: np.ndarray | None = None,
            x_d: np.ndarray | None = None, x_d_dot: np.ndarray | None = None,
-           reading: str = READING_CHANNEL) -> Report:
+           reading: str = READING_CHANNEL, start_time: float = 0.0) -> Report:
     """Theorem 1's conditions for one scenario; pass a simulated run (t, x) to add Assumptions 1 and 3.
 
     reading chooses which reading of (19)'s norms decides (READINGS); the other is reported.
-    k1 "large enough" and w(0) in S have no computable threshold in the paper (they depend
-    on the unknown rho of (15)), so they are listed as not checked, except that k1 fails where its
-    necessary condition (cosim.theory.k1) fails.
+    k1 "large enough" and w(0) in S depend on rho of (15), which the paper does not give: w(0) is not
+    checked, and k1 is what cosim.theory.k1 derives from (32) and from its necessary condition.
     """
     if reading not in READINGS:
         raise ValueError(f"reading {reading!r}: must be one of {', '.join(READINGS)}")
     epsilon = epsilon_of_loop(plant, controller)
-    nd = nd_bounds(plant, controller, horizon)
+    nd = nd_bounds(plant, controller, horizon, start_time=start_time)
     checks = beta_condition(nd.channels, epsilon, controller)
     euclid = euclidean_condition(nd.euclidean, epsilon, controller)
     assumptions = check_assumptions(t, x, controller, x_d, x_d_dot) if t is not None and x is not None else []

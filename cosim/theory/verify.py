@@ -78,7 +78,7 @@ def verify_scenario(scenario: Scenario, simulator: Simulator | None = None,
     plant, controller = result.parameters["plant"], result.parameters["controller"]   # the FMUs' own values
     external = controller["reference"] == 1
     report = theorem.verify(plant, controller, scenario.stop_time - scenario.start_time, t, x,
-                            x_d if external else None, x_d_dot if external else None, reading)
+                            x_d if external else None, x_d_dot if external else None, reading, scenario.start_time)
     if plant_left_the_model(result):
         # The plant keeps its last valid state, so the rows never show the violation: its Discard does.
         report = replace(report, assumptions=[
@@ -128,7 +128,9 @@ def _beta_rows(checks: list[theorem.BetaCheck], bounds: list[theorem.ChannelBoun
     for bound, check in zip(bounds, checks):
         if check.reason and check.reason not in reasons:
             reasons.append(check.reason)
-        verdict = "holds" if check.holds else "FAILS" + (f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
+        open_ = (check.reason or "").startswith(theorem.NOT_ESTABLISHED)
+        verdict = "holds" if check.holds else ("not established" if open_ else "FAILS") + (
+            f" [{reasons.index(check.reason) + 1}]" if check.reason else "")
         rows.append([check.channel, _sup(bound.zeta_Nd), _sup(bound.zeta_Nd_dot), number(check.lower_gain),
                      f"{check.alpha2:g}", number(check.rhs), number(check.rhs_sampled), f"{check.beta:g}",
                      number(check.margin), verdict])
@@ -169,12 +171,19 @@ def verdict(v: Verification) -> str:
     other_text = (f"Euclidean as written: {'holds' if other.holds else 'fails'}"
                   + (f", rhs {number(other.rhs)} vs beta {other.beta:g}" if other.rhs is not None else "")
                   if other else f"per channel: {'holds' if all(c.holds for c in r.beta) else 'fails'}")
-    if v.holds:
+    doubts = [f"{c.name}: {c.doubt}" for c in r.conditions if c.doubt]
+    if v.holds and doubts:
+        head = (f"no checked condition fails, with (19) read {r.reading} ({other_text}), but the verdict is not robust: "
+                + "; ".join(doubts))
+    elif v.holds:
         head = f"every checked condition holds, with (19) read {r.reading} ({other_text})"
     else:
-        failed = [c.channel for c in (r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]) if not c.holds]
+        deciding = r.beta if r.reading == theorem.READING_CHANNEL else [r.euclidean]
+        open_ = [c.channel for c in deciding if not c.holds and (c.reason or "").startswith(theorem.NOT_ESTABLISHED)]
+        failed = [c.channel for c in deciding if not c.holds and c.channel not in open_]
         others = [f for f in v.failures if not f.startswith("(19)")]
         head = "FAILS: " + " ".join(([f"(19) ({r.reading}) does not hold in {', '.join(failed)}."] if failed else [])
+                                    + ([f"(19) ({r.reading}) is not established in {', '.join(open_)}."] if open_ else [])
                                     + others).rstrip(".") + f" [{other_text}]"
     partial = [c.name for c in r.conditions if c.status == theorem.ON_RUN_ONLY]
     tail = f"; not checked: {', '.join(r.not_checked)}"
