@@ -19,8 +19,8 @@ Each Simulator extracts its FMUs once and reuses their instances across runs
 (fmi2Reset). Every status is checked; a Discard or an Error ends the run with
 the FMU's own message, and the rows computed so far are kept.
 
-Up to the C loop's first step nothing here needs NumPy (its import is a sixth of a
-run's time besides the stepping): the row, the gather indices and the record are
+Up to the C loop's first step nothing here needs NumPy (its import took 0.035-0.04 s
+of the 0.27 s a paper run spent besides stepping, bench_end_to_end.py): the row, the gather indices and the record are
 ctypes and mmap memory, which NumPy views without a copy once the FMUs have stepped,
 while cosim.run imports it in a thread meanwhile. The Python loop uses NumPy throughout.
 """
